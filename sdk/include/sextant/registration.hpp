@@ -29,9 +29,10 @@ struct RegistrationConfig {
   double prior_rotation_std = 1.0;    ///< rad: trust in the initial guess's rotation (weak)
   double prior_translation_std = 10.0;  ///< m: trust in the initial guess's translation (weak)
   int threads = 1;                    ///< matching threads; results do not depend on it
-  /// Run two coarse stages first (residual gate and plane_threshold loosened 4× then 2×) to
-  /// widen the basin of convergence (at most 10 iterations each); the last stage always uses the
-  /// settings as given.
+  /// Run two coarse stages first, against copies of the target map downsampled 4× and 2× coarser
+  /// than filter_size_map, with the residual gate and plane_threshold loosened by the same factor
+  /// and max_neighbor_distance by its square root (at most 10 iterations each): this widens the
+  /// basin of convergence. The last stage always uses the map and the settings as given.
   bool coarse_to_fine = true;
 };
 

@@ -24,6 +24,16 @@ using estimator::StateMatrix;
 constexpr double kMaxPlausibleRange = 1e4;  // m: beyond it a coordinate is garbage, not a point
 constexpr double kFixedBlockVariance = 1e-12;
 constexpr int kCoarseIterations = 10;  // a coarse stage only needs to bring the estimate into the basin
+// Coarse-to-fine stages: each loosens the gates by its factor and matches against a map
+// downsampled by the same factor. The coarse map is what widens the basin: on the real pair a
+// start 0.5 m / 10° off settles 0.9° from the answer when the coarse stages use the fine map, and
+// at the answer when they use the coarse one (tests/integration/registration).
+constexpr double kStageScales[] = {4.0, 2.0, 1.0};
+
+std::vector<double> StageScales(const RegistrationConfig& c) {
+  if (!c.coarse_to_fine) return {1.0};
+  return {std::begin(kStageScales), std::end(kStageScales)};
+}
 
 bool Plausible(const Point& p) {
   const double x = p.x;
@@ -41,10 +51,13 @@ StateMatrix PriorCovariance(const RegistrationConfig& c) {
   return p;
 }
 
+// One map per stage, finest last.
+using StageMaps = std::vector<std::unique_ptr<map::PointMap>>;
+
 class RegistrationImpl final : public ScanToMapRegistration {
  public:
-  RegistrationImpl(const RegistrationConfig& config, std::unique_ptr<map::PointMap> map, std::uint64_t dropped)
-      : config_(config), map_(std::move(map)), target_dropped_(dropped) {
+  RegistrationImpl(const RegistrationConfig& config, StageMaps maps, std::uint64_t dropped)
+      : config_(config), maps_(std::move(maps)), target_dropped_(dropped) {
     matcher_.num_neighbors = config.num_neighbors;
     matcher_.max_neighbor_distance = static_cast<float>(config.max_neighbor_distance);
     matcher_.plane_threshold = config.plane_threshold;
@@ -56,12 +69,12 @@ class RegistrationImpl final : public ScanToMapRegistration {
   }
 
   Result<RegistrationResult> Register(const std::vector<Point>& source, const Pose& initial_guess) const override;
-  std::uint64_t map_points() const override { return map_->ValidSize(); }
+  std::uint64_t map_points() const override { return maps_.back()->ValidSize(); }
   std::uint64_t target_dropped() const override { return target_dropped_; }
 
  private:
   RegistrationConfig config_;
-  std::unique_ptr<map::PointMap> map_;
+  StageMaps maps_;
   std::uint64_t target_dropped_;
   estimator::ScanMatcherOptions matcher_;
   estimator::IteratedUpdateOptions update_;
@@ -89,15 +102,17 @@ Result<RegistrationResult> RegistrationImpl::Register(const std::vector<Point>& 
   state.rotation = guess.linear();
   state.position = guess.translation();
   estimator::IteratedUpdateReport report;
-  std::vector<double> scales = {1.0};
-  if (config_.coarse_to_fine) scales = {4.0, 2.0, 1.0};
+  const std::vector<double> scales = StageScales(config_);
   int total_iterations = 0;
-  for (double scale : scales) {
+  for (std::size_t stage = 0; stage < scales.size(); ++stage) {
+    const double scale = scales[stage];
     estimator::ScanMatcherOptions matcher = matcher_;
     matcher.gate_scale = scale;
     matcher.plane_threshold = config_.plane_threshold * scale;
+    matcher.max_neighbor_distance = static_cast<float>(config_.max_neighbor_distance * std::sqrt(scale));
+    const map::PointMap& stage_map = *maps_[stage];
     const estimator::MeasurementModel model = [&](const NavState& iterate) {
-      return estimator::MatchScan(points, *map_, iterate, matcher);
+      return estimator::MatchScan(points, stage_map, iterate, matcher);
     };
     // Each stage starts from the last one's estimate with the same weak prior around it.
     StateMatrix covariance = PriorCovariance(config_);
@@ -123,6 +138,20 @@ Result<RegistrationResult> RegistrationImpl::Register(const std::vector<Point>& 
   for (int k = 0; k < 6; ++k) result.information_eigenvalues[static_cast<std::size_t>(k)] = report.information_eigenvalues(k);
   result.information_condition = estimator::ConditionNumber(report.information_eigenvalues);
   return result;
+}
+
+// The target map of a stage: downsampled `scale` times coarser than filter_size_map (with
+// filter_size_map = 0 every stage keeps every point).
+Result<std::unique_ptr<map::PointMap>> BuildStageMap(const std::vector<map::MapPoint>& points,
+                                                     const RegistrationConfig& config, double scale) {
+  map::MapConfig map_config;
+  map_config.type = config.map_type == "ivox" ? map::MapType::kIVox : map::MapType::kIkdTree;
+  map_config.filter_size_map = static_cast<float>(config.filter_size_map * scale);
+  Result<std::unique_ptr<map::PointMap>> map = map::MakePointMap(map_config);
+  if (!map) return map.status();
+  (*map)->InsertDownsampled(points.data(), points.size(), map_config.filter_size_map);
+  (*map)->Sync();
+  return map;
 }
 
 }  // namespace
@@ -153,11 +182,6 @@ Status ValidateRegistrationConfig(const RegistrationConfig& c) {
 Result<std::unique_ptr<ScanToMapRegistration>> ScanToMapRegistration::Create(const std::vector<Point>& target,
                                                                              const RegistrationConfig& config) {
   if (Status s = ValidateRegistrationConfig(config); !s.ok()) return s;
-  map::MapConfig map_config;
-  map_config.type = config.map_type == "ivox" ? map::MapType::kIVox : map::MapType::kIkdTree;
-  map_config.filter_size_map = static_cast<float>(config.filter_size_map);
-  Result<std::unique_ptr<map::PointMap>> map = map::MakePointMap(map_config);
-  if (!map) return map.status();
   std::vector<map::MapPoint> points;
   points.reserve(target.size());
   std::uint64_t dropped = 0;
@@ -172,9 +196,13 @@ Result<std::unique_ptr<ScanToMapRegistration>> ScanToMapRegistration::Create(con
     return Status(StatusCode::kInvalidArgument, "registration: the target cloud has " + std::to_string(points.size()) +
                                                     " usable points; at least num_neighbors are needed");
   }
-  (*map)->InsertDownsampled(points.data(), points.size(), static_cast<float>(config.filter_size_map));
-  (*map)->Sync();
-  return std::unique_ptr<ScanToMapRegistration>(new RegistrationImpl(config, std::move(*map), dropped));
+  StageMaps maps;
+  for (double scale : StageScales(config)) {
+    Result<std::unique_ptr<map::PointMap>> map = BuildStageMap(points, config, scale);
+    if (!map) return map.status();
+    maps.push_back(std::move(*map));
+  }
+  return std::unique_ptr<ScanToMapRegistration>(new RegistrationImpl(config, std::move(maps), dropped));
 }
 
 }  // namespace sextant

@@ -7,10 +7,9 @@
 // so no estimate can be within 0.3° of both unless it sits between them. The rotation gate from
 // the identity is 0.3° against small_gicp's reference and 0.3° plus the references' disagreement
 // against fast_gicp's. Measured 2026-12-13: 0.6 cm / 0.18° (small_gicp ref), 2.2 cm / 0.40°
-// (fast_gicp ref). From the perturbed starts, 8 of 14 converge to that same estimate; the 6 starts
-// with +x translation or a −y axis start settle in a local minimum 3-4 cm / 0.7-0.9° away (residual
-// RMS 0.127 m against 0.096 m at the right one). Those are held to 5 cm / 1.0°, not the issue's
-// 0.5°: a known limitation of the plain point-to-plane objective, listed in the report.
+// (fast_gicp ref), and all 14 perturbed starts converge to that same estimate. (Before the coarse
+// stages matched against coarser maps, the 6 starts with +x translation settled in a local minimum
+// 3.8 cm / 0.85° away, a roll about x with a z offset: the gate below caught it.)
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -83,12 +82,6 @@ RegistrationConfig GateConfig() {
   return config;
 }
 
-// The starts that reach the global minimum (see the comment at the top), by index.
-bool ReachesTheGlobalMinimum(std::size_t start) {
-  const bool plus_x_corner = start < 8 && (start & 1U) != 0;
-  return !(plus_x_corner || start == 8 || start == 11);
-}
-
 void RunGate(const Pair& pair, const char* name, double identity_rotation_gate_deg, bool perturbed) {
   auto registration = ScanToMapRegistration::Create(pair.target, GateConfig());
   ASSERT_TRUE(registration) << registration.status().ToString();
@@ -113,10 +106,12 @@ void RunGate(const Pair& pair, const char* name, double identity_rotation_gate_d
     auto r = (*registration)->Register(pair.source, guess);
     ASSERT_TRUE(r) << name << " start " << i << ": " << r.status().ToString();
     const PoseError e = Compare(math::ToIsometry(r->transform), pair.reference);
+    std::printf("%s start %zu: %.4f m %.4f deg, %d iterations, rms %.4f m\n", name, i, e.translation_m, e.rotation_deg,
+                r->iterations, r->residual_rms);
     worst_t = std::max(worst_t, e.translation_m);
     worst_r = std::max(worst_r, e.rotation_deg);
     EXPECT_LT(e.translation_m, 0.05) << name << " start " << i;
-    EXPECT_LT(e.rotation_deg, ReachesTheGlobalMinimum(i) ? 0.5 : 1.0) << name << " start " << i;
+    EXPECT_LT(e.rotation_deg, 0.5) << name << " start " << i;
     EXPECT_TRUE(r->converged) << name << " start " << i;
   }
   std::printf("%s perturbed (%zu starts): worst %.4f m %.4f deg\n", name, starts.size(), worst_t, worst_r);

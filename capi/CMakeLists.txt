@@ -9,6 +9,8 @@ add_library(sextant_capi_objects OBJECT
   src/capture.cpp
   src/config.cpp
   src/config_format.cpp
+  src/imu_source.cpp
+  src/imu_source_counters.cpp
   src/last_error.cpp
   src/livox_decoder.cpp
   src/log_bridge.cpp

@@ -11,7 +11,8 @@
  *    handle and stay valid for as long as each function's comment says (never past destroy).
  *  - Threads: a handle is used by one thread at a time (calls on distinct handles may run
  *    concurrently). Callbacks run on the calling thread, inside the call that triggers them, and
- *    must not call functions on the same handle.
+ *    must not call functions on the same handle; the one exception is sextant_imu_source_start,
+ *    whose callback runs on the source's own reader thread (see there).
  *  - No C++ exception ever crosses this boundary.
  *  - Compiles as C99 and as C++; only sextant_* symbols are exported.
  */
@@ -448,6 +449,76 @@ SEXTANT_API sextant_status sextant_udp_receiver_poll(sextant_udp_receiver *recei
                                                      sextant_packet_callback callback, void *user_data,
                                                      size_t *delivered);
 
+/* ============================== live IMU ============================== */
+
+/** A live IMU on a serial port (Xsens MTi, MicroStrain MIP) or USB HID, opened from the same
+ *  source strings as `sextant record --imu` and `sextant imu`:
+ *    "serial:/dev/ttyUSB0?protocol=xsens&baud=921600&rate=400", "serial:...?protocol=mip",
+ *    "hid:0483:5750", "hid:/dev/hidraw3" (docs/imu.md lists every query key).
+ *  Samples are stamped on CLOCK_REALTIME (the clock of sextant_udp_receiver and of recordings),
+ *  device time mapped to it when the device has a clock. After an unplug the source reopens the
+ *  device by itself (counted: "disconnects", "reconnects").
+ *  Read it one of two ways: sextant_imu_source_poll on a thread of yours, or
+ *  sextant_imu_source_start, which reads on a thread of the source's own and calls back.
+ *  Thread-safety: one thread at a time, except sextant_imu_source_counters and
+ *  sextant_imu_source_description, which any thread may call at any time (also while started
+ *  and from the callback). */
+typedef struct sextant_imu_source sextant_imu_source;
+
+/** Receives one sample (valid during the call only), in time order. With
+ *  sextant_imu_source_start it runs on the source's reader thread; with sextant_imu_source_poll on
+ *  the thread calling poll, inside it. It may call sextant_imu_source_counters and
+ *  _description on this source and any function of other handles (e.g. push the sample into an
+ *  odometry that no other thread uses meanwhile). On the reader thread, stop and poll on this
+ *  source fail with SEXTANT_BUSY and destroy must not be called (see there); from a poll callback
+ *  no function of this source but those two may be called. Keep it short: reading waits for it. */
+typedef void (*sextant_imu_sample_callback)(void *user_data, const sextant_imu_sample *sample);
+
+/** Opens the device `spec` names and configures it (rate=...); nothing is read yet. `config`
+ *  (NULL = silent) supplies the log callback for disconnects, reconnects and configuration; it
+ *  runs on whichever thread reads. The first open must succeed: SEXTANT_NOT_FOUND for a missing
+ *  device, SEXTANT_PERMISSION_DENIED, SEXTANT_BUSY for a port in use, SEXTANT_INVALID_ARGUMENT
+ *  naming the bad part of `spec`, SEXTANT_UNSUPPORTED for HID in a build without hidapi. */
+SEXTANT_API sextant_status sextant_imu_source_open(const char *spec, const sextant_config *config,
+                                                   sextant_imu_source **source);
+
+/** Stops the reader thread if started (waiting for a running callback to return), then closes
+ *  the device. NULL is a no-op. Must not be called from the callback: there it only asks the
+ *  reader to stop and the handle is leaked rather than freed under the running thread. */
+SEXTANT_API void sextant_imu_source_destroy(sextant_imu_source *source);
+
+/** Starts the reader thread, which calls `callback` (not NULL) with `user_data` for every sample
+ *  until sextant_imu_source_stop or destroy. SEXTANT_BUSY when already started; the source's
+ *  error if it has already failed. May be started again after a stop. */
+SEXTANT_API sextant_status sextant_imu_source_start(sextant_imu_source *source, sextant_imu_sample_callback callback,
+                                                    void *user_data);
+
+/** Stops the reader thread: when it returns, no callback runs any more and every sample the
+ *  callback got is counted. Idempotent (SEXTANT_OK when not started). Returns the source's error
+ *  when reading ended because the device could not go on (e.g. SEXTANT_IO_ERROR), else
+ *  SEXTANT_OK. SEXTANT_BUSY from the callback. */
+SEXTANT_API sextant_status sextant_imu_source_stop(sextant_imu_source *source);
+
+/** Reads on the calling thread: waits up to `timeout_ms` (0 = no wait, -1 = up to an hour) and
+ *  calls `callback` (not NULL) for each sample completed; *delivered (optional) gets how many.
+ *  SEXTANT_TIMEOUT when none was, SEXTANT_BUSY while started, the source's error when the device
+ *  cannot go on (a disconnect alone is not an error: the source reconnects). */
+SEXTANT_API sextant_status sextant_imu_source_poll(sextant_imu_source *source, int timeout_ms,
+                                                   sextant_imu_sample_callback callback, void *user_data,
+                                                   size_t *delivered);
+
+/** E.g. "serial:/dev/ttyUSB0 (xsens, 921600 baud)". Owned by the source, valid until destroy. */
+SEXTANT_API sextant_status sextant_imu_source_description(const sextant_imu_source *source,
+                                                          const char **description);
+
+/** The source's counters, as sextant_capture_counters: "samples" (completed), "delivered" (handed
+ *  to callbacks), "incomplete", "disconnects", "reconnects", "connected" (0/1), "running" (0/1),
+ *  the parser's "bytes_*", "frames_*", "fields_*", "measurements*" and the clock's "clock_*"
+ *  (docs/c-api.md lists them). A snapshot taken after the latest read. Too small an array gives
+ *  SEXTANT_INVALID_ARGUMENT with *count set: call with capacity 0 (counters NULL) first. */
+SEXTANT_API sextant_status sextant_imu_source_counters(sextant_imu_source *source, sextant_counter *counters,
+                                                       size_t capacity, size_t *count);
+
 /* ============================== odometry ============================== */
 
 /** The LiDAR-inertial odometry engine. Feed IMU samples and scans in time order; each scan is
@@ -528,6 +599,14 @@ SEXTANT_API sextant_status sextant_odometry_initialized(const sextant_odometry *
 /** Discard counters (counters->size must be set). */
 SEXTANT_API sextant_status sextant_odometry_get_counters(const sextant_odometry *odometry,
                                                          sextant_odometry_counters *counters);
+
+/** Copies the engine's local map into the caller's `xyz`: 3 floats per point (x, y, z; world
+ *  frame, metres), in insertion order, at most `capacity` points; *count receives the number of
+ *  points the map holds. Too small a buffer gives SEXTANT_INVALID_ARGUMENT with *count set and
+ *  `xyz` untouched: call with capacity 0 (xyz may be NULL) to learn the size. The map changes only
+ *  inside push calls (when a scan is processed); it is empty before the first scan. */
+SEXTANT_API sextant_status sextant_odometry_map_points(const sextant_odometry *odometry, float *xyz,
+                                                       size_t capacity, size_t *count);
 
 /* ============================== running a capture ============================== */
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "checks.hpp"
 #include "odometry_result.hpp"
@@ -131,6 +132,26 @@ SEXTANT_API sextant_status sextant_odometry_get_counters(const sextant_odometry*
     }
     const sextant_odometry_counters value = sextant::capi::CountersToC(odometry->engine->counters());
     sextant::capi::FillSized(value, counters);
+    return Status::Ok();
+  });
+}
+
+SEXTANT_API sextant_status sextant_odometry_map_points(const sextant_odometry* odometry, float* xyz,
+                                                       size_t capacity, size_t* count) {
+  return Guarded([&] {
+    if (Status s = NotNull(odometry, "sextant_odometry_map_points", "odometry"); !s.ok()) return s;
+    if (Status s = NotNull(count, "sextant_odometry_map_points", "count"); !s.ok()) return s;
+    std::vector<float> points;
+    odometry->engine->MapPoints(&points);
+    const std::size_t n = points.size() / 3;
+    *count = n;
+    if (capacity == 0 && xyz == nullptr) return Status::Ok();
+    if (Status s = NotNull(xyz, "sextant_odometry_map_points", "xyz"); !s.ok()) return s;
+    if (capacity < n) {
+      return Status(StatusCode::kInvalidArgument, "sextant_odometry_map_points: capacity " + std::to_string(capacity) +
+                                                      " is below the map's " + std::to_string(n) + " points");
+    }
+    std::copy(points.begin(), points.end(), xyz);
     return Status::Ok();
   });
 }

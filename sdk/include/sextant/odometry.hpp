@@ -159,6 +159,10 @@ class Odometry {
   virtual Pose imu_rate_pose() const = 0;
   /// Discard counters.
   virtual OdometryCounters counters() const = 0;
+  /// Replaces `xyz` with the local map's points as x, y, z triples (world frame, metres), in
+  /// insertion order (deterministic: independent of the map's internal layout). What the map
+  /// holds after the last processed scan; empty before the first.
+  virtual void MapPoints(std::vector<float>* xyz) const = 0;
 };
 
 }  // namespace sextant

@@ -89,6 +89,7 @@ class OdometryImpl final : public Odometry {
   std::string initialization_status() const override { return initializer_.last_rejection(); }
   Pose imu_rate_pose() const override;
   OdometryCounters counters() const override { return counters_; }
+  void MapPoints(std::vector<float>* xyz) const override;
 
  private:
   void Initialize(const estimator::StaticInitialization& init, const ImuSample& last);
@@ -170,6 +171,18 @@ std::string Seconds(TimeNs t) { return std::to_string(NsToSeconds(t)) + " s"; }
 
 std::int64_t ElapsedNs(std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to) {
   return static_cast<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(to - from).count());
+}
+
+void OdometryImpl::MapPoints(std::vector<float>* xyz) const {
+  std::vector<map::MapEntry> entries;
+  map_->Flatten(entries);  // sorted by insertion id
+  xyz->clear();
+  xyz->reserve(entries.size() * 3);
+  for (const map::MapEntry& e : entries) {
+    xyz->push_back(e.p.x);
+    xyz->push_back(e.p.y);
+    xyz->push_back(e.p.z);
+  }
 }
 
 Pose OdometryImpl::imu_rate_pose() const {

@@ -152,6 +152,57 @@ TEST(CApiOdometry, SameBitsAsTheCxxEngine) {
   EXPECT_EQ(counters.scans + counters.scans_before_init, SyntheticInput().scans.size());
 }
 
+TEST(CApiOdometry, MapExportIsTheEngineMapWithASizeQuery) {
+  ConfigPtr config = FastConfig();
+  sextant_odometry* raw = nullptr;
+  ASSERT_EQ(sextant_odometry_create(config.get(), &raw), SEXTANT_OK) << LastError();
+  OdometryPtr odo(raw);
+  size_t count = 99;
+  ASSERT_EQ(sextant_odometry_map_points(odo.get(), nullptr, 0, &count), SEXTANT_OK) << LastError();
+  EXPECT_EQ(count, 0u);  // no scan yet
+
+  const std::vector<sextant_odometry_result> c = RunThroughC(odo.get());
+  ASSERT_FALSE(c.empty());
+  ASSERT_EQ(sextant_odometry_map_points(odo.get(), nullptr, 0, &count), SEXTANT_OK) << LastError();
+  EXPECT_EQ(count, c.back().map_points);
+  ASSERT_GT(count, 100u);
+
+  // Too small: refused, the count still set, the buffer untouched.
+  std::vector<float> small(3 * (count - 1), -7.0F);
+  size_t again = 0;
+  EXPECT_EQ(sextant_odometry_map_points(odo.get(), small.data(), count - 1, &again), SEXTANT_INVALID_ARGUMENT);
+  EXPECT_EQ(again, count);
+  EXPECT_NE(std::string(sextant_last_error_message()).find("capacity"), std::string::npos);
+  EXPECT_EQ(small.front(), -7.0F);
+
+  std::vector<float> xyz(3 * count + 3, -7.0F);
+  ASSERT_EQ(sextant_odometry_map_points(odo.get(), xyz.data(), count + 1, &again), SEXTANT_OK) << LastError();
+  EXPECT_EQ(again, count);
+  EXPECT_EQ(xyz.back(), -7.0F);  // nothing written past the points
+
+  // The very points of the C++ engine fed the same input, in the same order.
+  OdometryConfig cxx_config;
+  cxx_config.filter_size_surf = 0.3;
+  cxx_config.filter_size_map = 0.3;
+  auto engine = Odometry::Create(cxx_config, Logger::Silent());
+  ASSERT_TRUE(engine);
+  Feed(
+      SyntheticInput(), [&](const ImuSample& s) { ASSERT_TRUE((*engine)->AddImu(s).ok()); },
+      [&](const Scan& s) {
+        ASSERT_TRUE((*engine)->AddScan(s).ok());
+        for (ScanResult r; (*engine)->PopResult(&r);) {
+        }
+      });
+  std::vector<float> cxx;
+  (*engine)->MapPoints(&cxx);
+  ASSERT_EQ(cxx.size(), 3 * count);
+  EXPECT_EQ(std::memcmp(cxx.data(), xyz.data(), cxx.size() * sizeof(float)), 0);
+
+  EXPECT_EQ(sextant_odometry_map_points(nullptr, nullptr, 0, &count), SEXTANT_INVALID_ARGUMENT);
+  EXPECT_EQ(sextant_odometry_map_points(odo.get(), nullptr, 0, nullptr), SEXTANT_INVALID_ARGUMENT);
+  EXPECT_EQ(sextant_odometry_map_points(odo.get(), nullptr, 5, &count), SEXTANT_INVALID_ARGUMENT);
+}
+
 struct LogCapture {
   std::vector<std::string> messages;
   std::vector<sextant_log_level> levels;

@@ -1,0 +1,67 @@
+// The C ABI's live IMU source end to end: a pseudo-terminal plays an Xsens MTi (as in
+// tests/e2e/imu) and the plain-C program imu_source_c reads it through libsextant, by poll and by
+// the reader thread's callback, checking order, counters and the start/stop rules.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "support/command_lines.hpp"
+#include "unit/imu/frames.hpp"
+#include "unit/imu/pty.hpp"
+
+namespace sextant {
+namespace {
+
+// Writes Xsens frames at about 1 kHz (counter i, accel x = i) until `stop`.
+class DeviceSimulator {
+ public:
+  explicit DeviceSimulator(const imu_test::Pty& pty) : thread_([this, &pty] { Run(pty); }) {}
+  ~DeviceSimulator() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void Run(const imu_test::Pty& pty) {
+    const float gyr[3] = {0.25F, -0.5F, 1.0F};
+    for (int i = 0; !stop_ && i < 60000; ++i) {
+      const float acc[3] = {static_cast<float>(i), 0.0F, 9.81F};
+      pty.Write(imu_test::XsensImuFrame(static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(i) * 10U, acc, gyr));
+      std::this_thread::sleep_for(std::chrono::microseconds(1000));
+    }
+  }
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+TEST(CApiImuSource, CProgramReadsASimulatedXsensByPollAndByCallback) {
+  imu_test::Pty pty;
+  ASSERT_GE(pty.master, 0);
+  DeviceSimulator device(pty);
+  const std::string spec = "'serial:" + pty.slave + "?protocol=xsens&baud=921600'";
+  const testing::CommandLines run = testing::RunCommandLines(std::string(SEXTANT_IMU_SOURCE_C) + " " + spec);
+  ASSERT_EQ(run.exit_code, 0) << "see the FAILED lines on stderr";
+  ASSERT_EQ(run.lines.size(), 1u);
+  unsigned long polled = 0, started = 0, total = 0;
+  ASSERT_EQ(std::sscanf(run.lines[0].c_str(), "polled=%lu started=%lu total=%lu", &polled, &started, &total), 3)
+      << run.lines[0];
+  EXPECT_GE(polled, 50u);
+  EXPECT_GE(started, 200u);
+  EXPECT_GE(total, polled + started);
+}
+
+TEST(CApiImuSource, CProgramFailsWhenTheDeviceSendsNothing) {
+  imu_test::Pty pty;  // a port that never speaks: the program must notice, not pass vacuously
+  ASSERT_GE(pty.master, 0);
+  const std::string spec = "'serial:" + pty.slave + "?protocol=xsens&baud=921600'";
+  const testing::CommandLines run =
+      testing::RunCommandLines(std::string(SEXTANT_IMU_SOURCE_C) + " " + spec + " 2>/dev/null");
+  EXPECT_EQ(run.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace sextant

@@ -23,6 +23,24 @@ add_test(NAME e2e.capi_rust_cargo_test
     -DSHARED_DIR=${SEXTANT_SHARED_DIR}
     -DPRELOAD=${_preload}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cargo_test.cmake)
+# The same with Debian 12's own toolchain (cargo 1.65, rustc 1.63: the crates' rust-version),
+# when it is installed beside a newer rustup one that the test above finds first.
+set(SEXTANT_DEBIAN_CARGO /usr/bin/cargo)
+if(NOT SEXTANT_CARGO STREQUAL SEXTANT_DEBIAN_CARGO)
+  add_test(NAME e2e.capi_rust_cargo_test_debian_toolchain
+    COMMAND ${CMAKE_COMMAND}
+      -DCARGO=${SEXTANT_DEBIAN_CARGO} -DOPTIONAL=1
+      -DWORKSPACE=${PROJECT_SOURCE_DIR}/capi/rust
+      -DLIB_DIR=$<TARGET_FILE_DIR:sextant>
+      -DTARGET_DIR=${CMAKE_CURRENT_BINARY_DIR}/cargo-target-debian
+      -DHELPER=$<TARGET_FILE:sextant_synthetic_recording>
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work-debian
+      -DSHARED_DIR=${SEXTANT_SHARED_DIR}
+      -DPRELOAD=${_preload}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cargo_test.cmake)
+  set_tests_properties(e2e.capi_rust_cargo_test_debian_toolchain PROPERTIES
+    LABELS e2e SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 900)
+endif()
 add_test(NAME e2e.capi_rust_bindings_up_to_date
   COMMAND ${CMAKE_COMMAND}
     -DBINDGEN=${SEXTANT_BINDGEN}

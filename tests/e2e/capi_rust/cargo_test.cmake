@@ -1,8 +1,14 @@
 cmake_policy(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/skip_or_fail.cmake)
 if(NOT CARGO OR NOT EXISTS "${CARGO}")
+  if(OPTIONAL)  # the second toolchain (Debian's) is optional even under CI
+    message("SKIPPED: ${CARGO} not found")
+    return()
+  endif()
   skip_or_fail("cargo was not found (tools/setup-deps.sh installs Debian's cargo)")
 endif()
+execute_process(COMMAND "${CARGO}" --version OUTPUT_VARIABLE cargo_version OUTPUT_STRIP_TRAILING_WHITESPACE)
+message(STATUS "using ${CARGO}: ${cargo_version}")
 function(run)
   execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORKSPACE}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
                   ERROR_VARIABLE err)

@@ -1821,6 +1821,57 @@ extern "C" {
 }
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
+pub struct sextant_imu_source {
+    _unused: [u8; 0],
+}
+pub type sextant_imu_sample_callback = ::std::option::Option<
+    unsafe extern "C" fn(user_data: *mut std::os::raw::c_void, sample: *const sextant_imu_sample),
+>;
+extern "C" {
+    pub fn sextant_imu_source_open(
+        spec: *const std::os::raw::c_char,
+        config: *const sextant_config,
+        source: *mut *mut sextant_imu_source,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_imu_source_destroy(source: *mut sextant_imu_source);
+}
+extern "C" {
+    pub fn sextant_imu_source_start(
+        source: *mut sextant_imu_source,
+        callback: sextant_imu_sample_callback,
+        user_data: *mut std::os::raw::c_void,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_imu_source_stop(source: *mut sextant_imu_source) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_imu_source_poll(
+        source: *mut sextant_imu_source,
+        timeout_ms: std::os::raw::c_int,
+        callback: sextant_imu_sample_callback,
+        user_data: *mut std::os::raw::c_void,
+        delivered: *mut usize,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_imu_source_description(
+        source: *const sextant_imu_source,
+        description: *mut *const std::os::raw::c_char,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_imu_source_counters(
+        source: *mut sextant_imu_source,
+        counters: *mut sextant_counter,
+        capacity: usize,
+        count: *mut usize,
+    ) -> sextant_status;
+}
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
 pub struct sextant_odometry {
     _unused: [u8; 0],
 }
@@ -2396,6 +2447,14 @@ extern "C" {
     pub fn sextant_odometry_get_counters(
         odometry: *const sextant_odometry,
         counters: *mut sextant_odometry_counters,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_odometry_map_points(
+        odometry: *const sextant_odometry,
+        xyz: *mut f32,
+        capacity: usize,
+        count: *mut usize,
     ) -> sextant_status;
 }
 pub type sextant_state_callback = ::std::option::Option<

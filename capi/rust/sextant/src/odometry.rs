@@ -83,6 +83,23 @@ impl Odometry {
         Ok((done != 0, unsafe { CStr::from_ptr(reason) }.to_string_lossy().into_owned()))
     }
 
+    /// The local map's points (x, y, z; world frame, metres), in insertion order. The map
+    /// changes only when a push processes a scan; empty before the first.
+    pub fn map_points(&self) -> Result<Vec<[f32; 3]>> {
+        let mut count = 0usize;
+        check(unsafe { sys::sextant_odometry_map_points(self.raw.as_ptr(), ptr::null_mut(), 0, &mut count) })?;
+        let mut points = vec![[0.0f32; 3]; count];
+        if count == 0 {
+            return Ok(points);
+        }
+        // SAFETY: [f32; 3] is 3 contiguous floats; the buffer holds `count` of them.
+        let xyz = points.as_mut_ptr() as *mut f32;
+        check(unsafe { sys::sextant_odometry_map_points(self.raw.as_ptr(), xyz, points.len(), &mut count) })?;
+        points.truncate(count);
+        Ok(points)
+    }
+
+    /// Discard counters.
     pub fn counters(&self) -> Result<OdometryCounters> {
         let mut c = OdometryCounters { size: std::mem::size_of::<OdometryCounters>(), imu_samples: 0, imu_out_of_order: 0, scans: 0, scans_before_init: 0, scans_out_of_order: 0, scans_without_matches: 0 };
         check(unsafe { sys::sextant_odometry_get_counters(self.raw.as_ptr(), &mut c) })?;

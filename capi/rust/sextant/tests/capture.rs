@@ -79,13 +79,22 @@ fn odometry_over_a_recording_follows_the_motion() {
     let mut odometry = Odometry::new(&config).unwrap();
     drop(config); // the engine keeps the closure alive
     let mut poses = Vec::new();
+    let mut map_size = 0u64;
     for event in Capture::open(&recording).unwrap() {
         match event.unwrap() {
             Event::Imu(sample) => odometry.push_imu(&sample).unwrap(),
             Event::Scan(scan) => odometry.push_scan(&scan).unwrap(),
         }
-        poses.extend(odometry.results().map(|r| (r.pose.t_ns, r.pose.position)));
+        for r in odometry.results() {
+            map_size = r.map_points;
+            poses.push((r.pose.t_ns, r.pose.position));
+        }
     }
+    // The exported map is what the last result counted, finite, around the path.
+    let map = odometry.map_points().unwrap();
+    assert!(map.len() > 100, "{} map points", map.len());
+    assert_eq!(map.len() as u64, map_size);
+    assert!(map.iter().all(|p| p.iter().all(|c| c.is_finite() && c.abs() < 1000.0)));
     assert!(poses.len() >= 10, "{} poses", poses.len());
     assert!(poses.windows(2).all(|w| w[0].0 < w[1].0));
     // The synthetic path moves by metres within 3 s; a stuck estimate would stay near 0.

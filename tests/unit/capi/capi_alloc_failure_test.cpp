@@ -102,13 +102,36 @@ sextant_status CreateAndFeedLivox() {
   return Inside([&] { return sextant_livox_decoder_feed(decoder, junk.data(), junk.size(), 1); });
 }
 
+// The map export (size query, then a refused NULL buffer) of a fresh engine.
+sextant_status ExportMap() {
+  sextant_odometry* odometry = nullptr;
+  sextant_status s = Inside([&] { return sextant_odometry_create(nullptr, &odometry); });
+  OdometryPtr owned(odometry);
+  if (s != SEXTANT_OK) return s;
+  size_t count = 0;
+  s = Inside([&] { return sextant_odometry_map_points(odometry, nullptr, 0, &count); });
+  if (s != SEXTANT_OK) return s;
+  return Inside([&] { return sextant_odometry_map_points(odometry, nullptr, 5, &count); });  // INVALID_ARGUMENT
+}
+
+// Opening a live IMU that is not there (parsing the source string, the error naming the device).
+sextant_status OpenMissingImu() {
+  sextant_imu_source* source = nullptr;
+  const sextant_status s =
+      Inside([&] { return sextant_imu_source_open("serial:/nonexistent/ttyIMU?protocol=xsens", nullptr, &source); });
+  sextant_imu_source_destroy(source);
+  return s;
+}
+
 TEST(CApiNoExceptionEscapes, AllocationFailuresBecomeOutOfMemory) {
-  for (auto call : {&CreateConfigAndOdometry, &CreateAndFeedLivox}) {
+  for (auto call : {&CreateConfigAndOdometry, &CreateAndFeedLivox, &ExportMap, &OpenMissingImu}) {
     const std::vector<sextant_status> statuses = FailEachAllocation(Throw::kBadAlloc, call);
     ASSERT_GT(statuses.size(), 3u);  // the calls do allocate: the test reached inside
     for (size_t n = 0; n < statuses.size(); ++n) {
       EXPECT_TRUE(statuses[n] == SEXTANT_OUT_OF_MEMORY || statuses[n] == SEXTANT_OK ||
-                  statuses[n] == SEXTANT_CORRUPT_DATA)  // the junk packet's own verdict
+                  statuses[n] == SEXTANT_CORRUPT_DATA ||     // the junk packet's own verdict
+                  statuses[n] == SEXTANT_INVALID_ARGUMENT || // the refused map buffer's
+                  statuses[n] == SEXTANT_NOT_FOUND)          // the missing device's
           << "allocation " << n << ": " << sextant_status_string(statuses[n]);
     }
   }

@@ -33,7 +33,6 @@ struct sextant_imu_source {
   std::atomic<bool> stop{false};
   std::atomic<bool> running{false};        ///< the reader thread is active
   std::thread reader;
-  std::thread::id reader_id;               ///< to refuse stop/destroy from its own callback
   std::vector<sextant::ImuSample> batch;   ///< reused between reads
 };
 
@@ -65,8 +64,14 @@ Status ReadOnce(sextant_imu_source* s, TimeNs timeout, sextant_imu_sample_callba
   return polled;
 }
 
+// The source whose reader thread this is (null on every other thread): lets stop/destroy called
+// from a callback refuse instead of joining their own thread. Per-thread, so reading it never
+// races with the thread that starts the reader.
+thread_local const sextant_imu_source* t_reading = nullptr;
+
 void ReaderLoop(sextant_imu_source* s, sextant_imu_sample_callback callback, void* user_data) {
   constexpr TimeNs kSlice = 50 * sextant::kNanosecondsPerMillisecond;  // how soon a stop is seen
+  t_reading = s;
   try {
     while (!s->stop.load()) {
       if (!ReadOnce(s, kSlice, callback, user_data, nullptr).ok()) break;
@@ -80,7 +85,7 @@ void ReaderLoop(sextant_imu_source* s, sextant_imu_sample_callback callback, voi
 
 // Joins the reader thread (if any). Refused from the reader's own callback: it would wait for itself.
 Status JoinReader(sextant_imu_source* s, const char* function) {
-  if (s->reader.joinable() && std::this_thread::get_id() == s->reader_id) {
+  if (t_reading == s) {
     return Status(StatusCode::kBusy, std::string(function) + ": called from this source's own callback");
   }
   s->stop.store(true);
@@ -140,7 +145,6 @@ SEXTANT_API sextant_status sextant_imu_source_start(sextant_imu_source* source, 
     source->stop.store(false);
     source->running.store(true);
     source->reader = std::thread(ReaderLoop, source, callback, user_data);
-    source->reader_id = source->reader.get_id();
     return Status::Ok();
   });
 }

@@ -1,6 +1,7 @@
 # The C examples (tools/examples) built as a user would build them, and run: decoding a real
 # capture from ../shared, and odometry over a synthetic recording checked against its truth.
-foreach(example IN ITEMS decode_pcap odometry_poses)
+# (imu_print runs in tests/e2e/capi_imu, against a simulated serial IMU.)
+foreach(example IN ITEMS decode_pcap odometry_poses imu_print)
   add_executable(sextant_example_${example} ${PROJECT_SOURCE_DIR}/tools/examples/${example}.c)
   set_target_properties(sextant_example_${example} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   target_link_libraries(sextant_example_${example} PRIVATE sextant::sextant sextant_warnings)

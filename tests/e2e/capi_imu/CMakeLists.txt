@@ -7,5 +7,6 @@ target_link_libraries(sextant_capi_imu_source_c PRIVATE sextant::sextant sextant
 sextant_add_gtest(sextant_capi_imu_source_test imu_source_test.cpp LABELS e2e)
 target_link_libraries(sextant_capi_imu_source_test PRIVATE util)  # openpty
 target_compile_definitions(sextant_capi_imu_source_test PRIVATE
-  SEXTANT_IMU_SOURCE_C="$<TARGET_FILE:sextant_capi_imu_source_c>")
-add_dependencies(sextant_capi_imu_source_test sextant_capi_imu_source_c)
+  SEXTANT_IMU_SOURCE_C="$<TARGET_FILE:sextant_capi_imu_source_c>"
+  SEXTANT_EXAMPLE_IMU_PRINT="$<TARGET_FILE:sextant_example_imu_print>")
+add_dependencies(sextant_capi_imu_source_test sextant_capi_imu_source_c sextant_example_imu_print)

@@ -54,6 +54,37 @@ TEST(CApiImuSource, CProgramReadsASimulatedXsensByPollAndByCallback) {
   EXPECT_GE(total, polled + started);
 }
 
+// The example tools/examples/imu_print.c: COUNT CSV rows, consecutive (accel x = frame counter).
+TEST(CApiImuSource, ExampleImuPrintPrintsTheSamples) {
+  imu_test::Pty pty;
+  ASSERT_GE(pty.master, 0);
+  DeviceSimulator device(pty);
+  const std::string spec = "'serial:" + pty.slave + "?protocol=xsens&baud=921600'";
+  const testing::CommandLines run =
+      testing::RunCommandLines(std::string(SEXTANT_EXAMPLE_IMU_PRINT) + " " + spec + " 120 2>/dev/null");
+  ASSERT_EQ(run.exit_code, 0);
+  ASSERT_EQ(run.lines.size(), 121u);
+  EXPECT_EQ(run.lines[0], "t_ns,gx,gy,gz,ax,ay,az");
+  double previous_x = 0.0;
+  long long previous_t = 0;
+  for (std::size_t i = 1; i < run.lines.size(); ++i) {
+    long long t = 0;
+    double g[3] = {}, a[3] = {};
+    ASSERT_EQ(std::sscanf(run.lines[i].c_str(), "%lld,%lf,%lf,%lf,%lf,%lf,%lf", &t, &g[0], &g[1], &g[2], &a[0], &a[1],
+                          &a[2]),
+              7)
+        << run.lines[i];
+    if (i > 1) {
+      EXPECT_EQ(a[0], previous_x + 1.0) << "row " << i;
+      EXPECT_GT(t, previous_t) << "row " << i;
+    }
+    EXPECT_NEAR(g[0], 0.25, 1e-6);
+    EXPECT_NEAR(a[2], 9.81, 1e-5);
+    previous_x = a[0];
+    previous_t = t;
+  }
+}
+
 TEST(CApiImuSource, CProgramFailsWhenTheDeviceSendsNothing) {
   imu_test::Pty pty;  // a port that never speaks: the program must notice, not pass vacuously
   ASSERT_GE(pty.master, 0);

@@ -86,6 +86,9 @@ static void summary(const sextant_capture *capture, const sextant_odometry *odom
   fprintf(stderr, "odometry_poses: %lu poses; scans: %llu processed, %llu before initialization; IMU: %llu accepted\n",
           poses, (unsigned long long)c.scans, (unsigned long long)c.scans_before_init,
           (unsigned long long)c.imu_samples);
+  if (sextant_odometry_map_points(odometry, NULL, 0, &n) == SEXTANT_OK) { /* a size query: no copy */
+    fprintf(stderr, "odometry_poses: map: %lu points\n", (unsigned long)n);
+  }
   if (sextant_capture_counters(capture, 1, discards, 64, &n) != SEXTANT_OK) return;
   for (i = 0; i < n; ++i) {
     fprintf(stderr, "odometry_poses: discarded %s: %llu\n", discards[i].name, (unsigned long long)discards[i].count);

@@ -5,10 +5,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <cstdio>
+#include <mutex>
 #include <string>
+#include <vector>
 #include <thread>
 
+#include "sextant.h"
 #include "support/command_lines.hpp"
 #include "unit/imu/frames.hpp"
 #include "unit/imu/pty.hpp"
@@ -92,6 +96,57 @@ TEST(CApiImuSource, CProgramFailsWhenTheDeviceSendsNothing) {
   const testing::CommandLines run =
       testing::RunCommandLines(std::string(SEXTANT_IMU_SOURCE_C) + " " + spec + " 2>/dev/null");
   EXPECT_EQ(run.exit_code, 1);
+}
+
+std::uint64_t Counter(sextant_imu_source* source, const std::string& name) {
+  std::vector<sextant_counter> list(64);
+  size_t count = 0;
+  EXPECT_EQ(sextant_imu_source_counters(source, list.data(), list.size(), &count), SEXTANT_OK);
+  for (size_t i = 0; i < count; ++i) {
+    if (name == list[i].name) return list[i].count;
+  }
+  ADD_FAILURE() << "no counter " << name;
+  return 0;
+}
+
+struct Received {
+  std::mutex mutex;
+  std::size_t count = 0;
+};
+
+void CountSample(void* user_data, const sextant_imu_sample*) {
+  auto* r = static_cast<Received*>(user_data);
+  std::lock_guard<std::mutex> lock(r->mutex);
+  ++r->count;
+}
+
+// Unplugging (the pty master closes) while started is counted and is not an error: the reader
+// keeps trying to reopen, stop returns OK, destroy is clean.
+TEST(CApiImuSource, AnUnplugWhileStartedIsCountedNotAnError) {
+  auto pty = std::make_unique<imu_test::Pty>();
+  ASSERT_GE(pty->master, 0);
+  const std::string spec = "serial:" + pty->slave + "?protocol=xsens&baud=921600";
+  sextant_imu_source* source = nullptr;
+  ASSERT_EQ(sextant_imu_source_open(spec.c_str(), nullptr, &source), SEXTANT_OK) << sextant_last_error_message();
+  Received received;
+  {
+    DeviceSimulator device(*pty);
+    ASSERT_EQ(sextant_imu_source_start(source, CountSample, &received), SEXTANT_OK);
+    for (int i = 0; i < 500 && Counter(source, "delivered") < 50; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  pty.reset();  // the device goes away
+  for (int i = 0; i < 500 && Counter(source, "disconnects") == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_GE(Counter(source, "disconnects"), 1u);
+  EXPECT_EQ(Counter(source, "connected"), 0u);
+  EXPECT_EQ(Counter(source, "running"), 1u);  // still trying to reopen
+  EXPECT_EQ(sextant_imu_source_stop(source), SEXTANT_OK) << sextant_last_error_message();
+  EXPECT_GE(received.count, 50u);
+  EXPECT_EQ(Counter(source, "delivered"), received.count);
+  sextant_imu_source_destroy(source);
 }
 
 }  // namespace

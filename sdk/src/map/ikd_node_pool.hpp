@@ -14,13 +14,15 @@ namespace sextant::map {
 inline constexpr std::uint32_t kNilNode = 0xFFFFFFFFU;
 
 /// One tree node holding one point: 60 bytes.
+/// The first 32 bytes (range, size, invalid) are what a parent reads to prune a child; the rest is
+/// what a visit reads. Keeping each group together halves the cache lines a search touches.
 struct IkdNode {
   Box range;                         ///< tight bounds of the valid points below (empty: min > max)
+  std::uint32_t size = 1;            ///< nodes in this sub-tree, deleted ones included
+  std::uint32_t invalid = 0;         ///< deleted nodes in this sub-tree
   MapPoint p;                        ///< the node's point
   std::uint32_t left = kNilNode;     ///< child with smaller coordinate on `axis` (free list: next)
   std::uint32_t right = kNilNode;    ///< child with greater or equal coordinate on `axis`
-  std::uint32_t size = 1;            ///< nodes in this sub-tree, deleted ones included
-  std::uint32_t invalid = 0;         ///< deleted nodes in this sub-tree
   std::uint32_t id_lo = 0;           ///< low 32 bits of the point id
   std::uint16_t id_hi = 0;           ///< bits 32..47 of the point id
   std::uint8_t axis = 0;             ///< split axis 0..2
@@ -32,6 +34,7 @@ struct IkdNode {
     id_hi = static_cast<std::uint16_t>(v >> 32U);
   }
 };
+static_assert(sizeof(IkdNode) == 60, "60 bytes per node keeps the map under 64 B per point");
 
 inline constexpr std::uint8_t kNodeDeleted = 1U;      // this node's point is deleted
 inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole sub-tree is deleted

@@ -32,6 +32,11 @@ bool Inside(const Box& inner, const Box& outer) {
          inner.min.z >= outer.min.z && inner.max.z <= outer.max.z;
 }
 
+void ExpandByPoint(Box& b, const MapPoint& p) {
+  b.min = {std::min(b.min.x, p.x), std::min(b.min.y, p.y), std::min(b.min.z, p.z)};
+  b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
+}
+
 bool SameBox(const Box& a, const Box& b) {
   return a.min.x == b.min.x && a.min.y == b.min.y && a.min.z == b.min.z && a.max.x == b.max.x &&
          a.max.y == b.max.y && a.max.z == b.max.z;
@@ -85,14 +90,10 @@ bool IkdTree::Violates(const IkdNode& node) const {
   if (node.size < config_.balance_min_size) return false;
   const std::uint32_t ls = node.left == kNilNode ? 0U : pool_[node.left].size;
   const std::uint32_t rs = node.right == kNilNode ? 0U : pool_[node.right].size;
-  const double biggest = static_cast<double>(std::max(ls, rs));
-  if (biggest >= static_cast<double>(config_.alpha_balance) * static_cast<double>(node.size - 1)) {
-    return true;
-  }
-  return static_cast<double>(node.invalid) >=
-         static_cast<double>(config_.alpha_delete) * static_cast<double>(node.size);
+  return ViolatesSizes(node, std::max(ls, rs));
 }
 
+// alpha-balanced (given the bigger child's size) or alpha-deleted.
 // Whether a violating sub-tree can be rebuilt now: never inside (or above) the sub-tree that the
 // worker is rebuilding, and only one parallel rebuild at a time.
 bool IkdTree::Actionable(const IkdNode& node, bool inside_job) const {
@@ -209,7 +210,7 @@ void IkdTree::PollRebuild(bool wait) {
   for (const LoggedOp& op : log_) {
     path_.clear();
     if (op.is_insert) {
-      fresh = InsertRec(fresh, op.entry, 0);
+      InsertAt(fresh, op.entry);
     } else {
       std::size_t removed = 0;
       DeleteRec(fresh, op.region, removed);
@@ -272,39 +273,68 @@ void IkdTree::Sync() {
 
 // ---------------------------------------------------------------- modifications
 
-std::uint32_t IkdTree::InsertRec(std::uint32_t n, const MapEntry& e, std::uint8_t axis) {
-  if (n == kNilNode) {
-    const std::uint32_t i = pool_.Alloc();
-    IkdNode& leaf = pool_[i];
-    leaf = IkdNode{};
-    leaf.range = {e.p, e.p};
-    leaf.p = e.p;
-    leaf.set_id(e.id);
-    leaf.axis = axis;
-    return i;
+std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
+  const std::uint32_t i = pool_.Alloc();
+  IkdNode& leaf = pool_[i];
+  leaf = IkdNode{};
+  leaf.range = {e.p, e.p};
+  leaf.p = e.p;
+  leaf.set_id(e.id);
+  leaf.axis = axis;
+  return i;
+}
+
+// One descent, no recursion: a new valid point changes each ancestor's attributes by +1 size and
+// a box expansion, so siblings are never touched (Update would read both children per level).
+void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
+  path_.clear();
+  if (root == kNilNode) {
+    root = NewLeaf(e, 0);
+    return;
   }
-  if (recording_ && n == job_root_) log_.push_back({true, e, {}});
-  path_.push_back(n);
-  PushDown(n);
-  IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
-  const auto next = static_cast<std::uint8_t>((node.axis + 1) % 3);
-  if (Coord(e.p, node.axis) < Coord(node.p, node.axis)) {
-    const std::uint32_t c = InsertRec(node.left, e, next);
-    node.left = c;
-  } else {
-    const std::uint32_t c = InsertRec(node.right, e, next);
-    node.right = c;
+  std::uint32_t n = root;
+  for (;;) {
+    if (recording_ && n == job_root_) log_.push_back({true, e, {}});
+    path_.push_back(n);
+    IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
+    if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
+    ++node.size;
+    ExpandByPoint(node.range, e.p);
+    const bool left = Coord(e.p, node.axis) < Coord(node.p, node.axis);
+    const std::uint32_t child = left ? node.left : node.right;
+    if (child == kNilNode) {
+      const std::uint32_t leaf = NewLeaf(e, static_cast<std::uint8_t>((node.axis + 1) % 3));
+      (left ? node.left : node.right) = leaf;
+      return;
+    }
+    n = child;
   }
-  Update(n);
-  NoteCandidate(n);
-  path_.pop_back();
-  return n;
+}
+
+// The highest actionable violator on the insert path (top-down: the first one found). A child's
+// sibling size is size - 1 - child size, so only the path itself is read.
+void IkdTree::NoteInsertCandidate() {
+  if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
+  bool inside_job = false;
+  for (std::size_t i = 0; i < path_.size(); ++i) {
+    const IkdNode& node = pool_[path_[i]];
+    inside_job = inside_job || (JobActive() && path_[i] == job_root_);
+    if (node.size < config_.balance_min_size) return;  // sizes only shrink further down
+    const std::uint32_t on_path = i + 1 < path_.size() ? pool_[path_[i + 1]].size : 1U;
+    const std::uint32_t other = node.size - 1U - on_path;
+    if (!ViolatesSizes(node, std::max(on_path, other)) || !Actionable(node, inside_job)) continue;
+    candidate_.node = path_[i];
+    candidate_.path.assign(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(i));
+    candidate_.inside_job = inside_job;
+    return;
+  }
 }
 
 void IkdTree::InsertEntry(const MapEntry& e) {
-  path_.clear();
   candidate_.node = kNilNode;
-  root_ = InsertRec(root_, e, 0);
+  InsertAt(root_, e);
+  NoteInsertCandidate();
+  path_.clear();
   MaybeRebalance();
 }
 
@@ -318,7 +348,7 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
     return;
   }
   path_.push_back(n);
-  PushDown(n);
+  const std::size_t before = removed;  // (no PushDown: a tree-deleted node returned above)
   if ((node.flags & kNodeDeleted) == 0 && InBox(r.box, node.p) &&
       (!r.use_cube || CubeOf(node.p, r.res) == r.key) && (!r.use_except || node.id() != r.except)) {
     node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
@@ -326,8 +356,10 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   }
   DeleteRec(node.left, r, removed);
   DeleteRec(node.right, r, removed);
-  Update(n);
-  NoteCandidate(n);
+  if (removed != before) {  // untouched sub-trees keep exact attributes: skip reading children
+    Update(n);
+    NoteCandidate(n);
+  }
   path_.pop_back();
 }
 
@@ -479,27 +511,43 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 // ---------------------------------------------------------------- queries
 
 // Children are visited nearest box first and pruned with the bound as it shrinks; tight boxes of
-// valid points prune better than the split plane alone.
+// valid points prune better than the split plane alone. Only a node with two children worth
+// visiting recurses (for the nearer one); every other step continues the loop.
 void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
-  const IkdNode& node = pool_[n];
-  if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
-  std::uint32_t first = node.left;
-  std::uint32_t second = node.right;
-  float d_first = 0.0F;
-  float d_second = 0.0F;
-  const bool has_first = first != kNilNode && pool_[first].invalid != pool_[first].size;
-  const bool has_second = second != kNilNode && pool_[second].invalid != pool_[second].size;
-  if (has_first) d_first = BoxDist2(pool_[first].range, q);
-  if (has_second) d_second = BoxDist2(pool_[second].range, q);
-  if (has_first && has_second && d_second < d_first) {
-    std::swap(first, second);
-    std::swap(d_first, d_second);
-  } else if (!has_first) {
-    if (has_second && d_second <= best.Bound()) KnnRec(second, q, best);
-    return;
+  for (;;) {
+    const IkdNode& node = pool_[n];
+    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+    std::uint32_t near = kNilNode;
+    std::uint32_t far = kNilNode;
+    float d_near = 0.0F;
+    float d_far = 0.0F;
+    for (const std::uint32_t c : {node.left, node.right}) {
+      if (c == kNilNode) continue;
+      const IkdNode& child = pool_[c];
+      if (child.invalid == child.size) continue;
+      const float d = BoxDist2(child.range, q);
+      if (d > best.Bound()) continue;
+      if (near == kNilNode) {
+        near = c;
+        d_near = d;
+      } else if (d < d_near) {
+        far = near;
+        d_far = d_near;
+        near = c;
+        d_near = d;
+      } else {
+        far = c;
+        d_far = d;
+      }
+    }
+    if (near == kNilNode) return;
+    if (far != kNilNode) {
+      KnnRec(near, q, best);
+      if (d_far > best.Bound()) return;
+      near = far;
+    }
+    n = near;
   }
-  if (d_first <= best.Bound()) KnnRec(first, q, best);
-  if (has_second && has_first && d_second <= best.Bound()) KnnRec(second, q, best);
 }
 
 void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,

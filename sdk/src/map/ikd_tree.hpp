@@ -73,7 +73,9 @@ class IkdTree final : public PointMap {
   void DownsampleCube(const CubeKey& key, float res, const MapEntry& best);
 
   // Recursions.
-  std::uint32_t InsertRec(std::uint32_t n, const MapEntry& e, std::uint8_t axis);
+  std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
+  void InsertAt(std::uint32_t& root, const MapEntry& e);
+  void NoteInsertCandidate();
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const;
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
@@ -90,6 +92,15 @@ class IkdTree final : public PointMap {
   void PushDown(std::uint32_t n);
   void MarkTreeDeleted(std::uint32_t n);
   bool Violates(const IkdNode& node) const;
+  /// alpha-balanced (given the bigger child's size) or alpha-deleted. Inline: once per path level.
+  bool ViolatesSizes(const IkdNode& node, std::uint32_t bigger_child) const {
+    if (node.size < config_.balance_min_size) return false;
+    const double size = static_cast<double>(node.size);
+    const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
+    const double deleted = static_cast<double>(config_.alpha_delete) * size;
+    return static_cast<double>(bigger_child) >= balance ||
+           static_cast<double>(node.invalid) >= deleted;
+  }
   void NoteCandidate(std::uint32_t n);
   bool Actionable(const IkdNode& node, bool inside_job) const;
 

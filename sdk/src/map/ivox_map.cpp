@@ -32,21 +32,12 @@ CubeKey Add(const CubeKey& a, const CubeKey& b) { return {a.x + b.x, a.y + b.y, 
 
 }  // namespace
 
-// Spatial hash of Teschner et al. (2003), as the iVox paper uses: xor of coordinates times primes.
-std::size_t IVoxMap::KeyHash::operator()(const CubeKey& k) const {
-  const auto x = static_cast<std::uint64_t>(k.x) * 73856093ULL;
-  const auto y = static_cast<std::uint64_t>(k.y) * 19349669ULL;
-  const auto z = static_cast<std::uint64_t>(k.z) * 83492791ULL;
-  return static_cast<std::size_t>(x ^ y ^ z);
-}
-
 IVoxMap::IVoxMap(const IVoxConfig& config) : config_(config), shell_(MakeShell(config.nearby)) {}
 
 // ---------------------------------------------------------------- voxels and the LRU list
 
 std::uint32_t IVoxMap::FindVoxel(const CubeKey& key) const {
-  const auto it = index_.find(key);
-  return it == index_.end() ? kNone : it->second;
+  return index_.Find(key, [this](std::uint32_t v) -> const CubeKey& { return voxels_[v].key; });
 }
 
 void IVoxMap::Unlink(std::uint32_t v) {
@@ -60,7 +51,6 @@ void IVoxMap::Unlink(std::uint32_t v) {
 }
 
 void IVoxMap::Touch(std::uint32_t v) {
-  voxels_[v].last_insert = ++op_counter_;
   if (lru_head_ == v) return;
   Unlink(v);
   voxels_[v].next = lru_head_;
@@ -85,7 +75,7 @@ std::uint32_t IVoxMap::GetOrCreateVoxel(const CubeKey& key) {
   vox.alive = true;
   vox.prev = kNone;
   vox.next = kNone;
-  index_.emplace(key, v);
+  index_.Insert(key, v);
   Touch(v);
   return v;
 }
@@ -93,7 +83,7 @@ std::uint32_t IVoxMap::GetOrCreateVoxel(const CubeKey& key) {
 void IVoxMap::RemoveVoxel(std::uint32_t v) {
   Unlink(v);
   Voxel& vox = voxels_[v];
-  index_.erase(vox.key);
+  index_.Erase(vox.key, v);
   point_count_ -= vox.points.size();
   std::vector<MapEntry>().swap(vox.points);  // give the memory back
   vox.alive = false;
@@ -200,7 +190,48 @@ std::size_t IVoxMap::DeleteWhere(const Box& b, const CubeKey* cube, float res,
   return removed;
 }
 
+// The cube is exactly one voxel (same side, same CubeOf): decide and edit that voxel in place, the
+// same outcome as the general path without a 27-voxel search box. An existing voxel is never
+// empty (emptied voxels are removed), so it holds at least one point and allows one.
+void IVoxMap::DownsampleVoxel(const CubeKey& key, const MapEntry& best) {
+  const std::uint32_t v = FindVoxel(key);
+  if (v == kNone) {
+    AddPoint(best);
+    EvictOverBudget();
+    return;
+  }
+  const float res = config_.resolution;
+  std::vector<MapEntry>& pts = voxels_[v].points;
+  std::size_t win = pts.size();  // pts.size(): the new point
+  double wd = CubeCentreDist2(best.p, key, res);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double d = CubeCentreDist2(pts[i].p, key, res);
+    const PointId win_id = win == pts.size() ? best.id : pts[win].id;
+    if (d < wd || (d == wd && pts[i].id < win_id)) {
+      wd = d;
+      win = i;
+    }
+  }
+  const std::size_t removed = win == pts.size() ? pts.size() : pts.size() - 1;
+  counters_.downsample_replaced += removed;
+  point_count_ -= removed;
+  if (win == pts.size()) {
+    pts.assign(1, best);
+    ++point_count_;
+    ++counters_.inserted;
+    Touch(v);
+    EvictOverBudget();
+    return;
+  }
+  if (pts.size() > 1) pts.assign(1, MapEntry{pts[win]});
+  ++counters_.downsample_dropped;
+}
+
 void IVoxMap::DownsampleCube(const CubeKey& key, float res, const MapEntry& best) {
+  if (res == config_.resolution) {
+    DownsampleVoxel(key, best);
+    return;
+  }
   CollectCube(key, res, hits_);
   MapEntry winner = best;
   bool new_wins = true;
@@ -346,10 +377,7 @@ bool IVoxMap::Bounds(Box& out) const {
 std::size_t IVoxMap::MemoryUsage() const {
   std::size_t bytes = sizeof(*this) + voxels_.capacity() * sizeof(Voxel);
   for (const Voxel& vox : voxels_) bytes += vox.points.capacity() * sizeof(MapEntry);
-  // unordered_map: one bucket pointer per bucket, one heap node (next, hash, value) per entry.
-  bytes += index_.bucket_count() * sizeof(void*);
-  bytes += index_.size() * (sizeof(void*) + sizeof(std::size_t) +
-                            sizeof(std::pair<const CubeKey, std::uint32_t>));
+  bytes += index_.Bytes();
   bytes += free_slots_.capacity() * sizeof(std::uint32_t) + shell_.capacity() * sizeof(CubeKey);
   bytes += hits_.capacity() * sizeof(MapEntry) + touched_.capacity() * sizeof(std::uint32_t);
   return bytes;

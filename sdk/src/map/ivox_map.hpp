@@ -5,20 +5,20 @@
 #pragma once
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "map/map_config.hpp"
 #include "map/map_geometry.hpp"
 #include "map/point_map.hpp"
+#include "map/voxel_hash.hpp"
 
 namespace sextant::map {
 
 /// iVox map. Approximate only in Knn: it sees the points of the neighbour shell, so a true
 /// neighbour farther than the shell is missed (Knn is exact when nearby = 26 and max_dist <=
 /// resolution). Radius, BoxSearch, deletes and downsampling are exact. The LRU order is the order
-/// of inserts into voxels (an operation counter, never the clock); queries do not refresh it, so
-/// they stay const and concurrent.
+/// of inserts into voxels (a linked list in operation order, never the clock); queries do not
+/// refresh it, so they stay const and concurrent.
 ///
 /// Thread-safety: as PointMap (const calls concurrently; writers exclusive). No threads.
 class IVoxMap final : public PointMap {
@@ -47,13 +47,9 @@ class IVoxMap final : public PointMap {
   struct Voxel {
     CubeKey key;
     std::vector<MapEntry> points;
-    std::uint64_t last_insert = 0;  // operation counter at the last insert (LRU key)
     std::uint32_t prev = kNone;     // LRU list: towards more recent
     std::uint32_t next = kNone;     // LRU list: towards less recent
     bool alive = false;             // slot in use
-  };
-  struct KeyHash {
-    std::size_t operator()(const CubeKey& k) const;
   };
   static constexpr std::uint32_t kNone = 0xFFFFFFFFU;
 
@@ -65,6 +61,7 @@ class IVoxMap final : public PointMap {
   void EvictOverBudget();
   bool AddPoint(const MapEntry& e);
   void DownsampleCube(const CubeKey& key, float res, const MapEntry& best);
+  void DownsampleVoxel(const CubeKey& key, const MapEntry& best);
   /// Calls f(voxel index) for every voxel that may hold points of box b (each once).
   template <typename F>
   void ForEachVoxelIn(const Box& b, F&& f) const;
@@ -73,12 +70,11 @@ class IVoxMap final : public PointMap {
 
   IVoxConfig config_;
   std::vector<CubeKey> shell_;  // neighbour offsets, the centre first
-  std::unordered_map<CubeKey, std::uint32_t, KeyHash> index_;
+  VoxelHash index_;  // key -> slot in voxels_
   std::vector<Voxel> voxels_;
   std::vector<std::uint32_t> free_slots_;
   std::uint32_t lru_head_ = kNone;  // most recently inserted into
   std::uint32_t lru_tail_ = kNone;  // eviction candidate
-  std::uint64_t op_counter_ = 0;
   std::size_t point_count_ = 0;
   PointId next_id_ = 0;
   MapCounters counters_;

@@ -30,10 +30,12 @@ inline bool InBox(const Box& b, const MapPoint& p) {
 
 /// Squared distance from q to the nearest point of box b (0 inside). Rounding is monotonic, so this
 /// never exceeds Dist2(q, p) for any p inside b: pruning with it is exact.
+/// Branch-free (max instructions): for a non-empty box at most one of the two differences per axis
+/// is positive, and it is the same value the comparison form would pick.
 inline float BoxDist2(const Box& b, const MapPoint& q) {
-  const float dx = q.x < b.min.x ? b.min.x - q.x : (q.x > b.max.x ? q.x - b.max.x : 0.0F);
-  const float dy = q.y < b.min.y ? b.min.y - q.y : (q.y > b.max.y ? q.y - b.max.y : 0.0F);
-  const float dz = q.z < b.min.z ? b.min.z - q.z : (q.z > b.max.z ? q.z - b.max.z : 0.0F);
+  const float dx = std::max(std::max(b.min.x - q.x, q.x - b.max.x), 0.0F);
+  const float dy = std::max(std::max(b.min.y - q.y, q.y - b.max.y), 0.0F);
+  const float dz = std::max(std::max(b.min.z - q.z, q.z - b.max.z), 0.0F);
   return dx * dx + dy * dy + dz * dz;
 }
 
@@ -95,18 +97,48 @@ inline void SortById(std::vector<MapEntry>& v) {
   std::sort(v.begin(), v.end(), [](const MapEntry& a, const MapEntry& b) { return a.id < b.id; });
 }
 
-/// Bounded sorted list of the k best neighbours seen so far (k is small: insertion sort).
+/// Bounded sorted list of the k best neighbours seen so far. For k <= kInline it lives in a small
+/// array on the caller's stack (no allocation, no vector bookkeeping per offer) and is copied to
+/// `out` when the KBest is destroyed; larger k use `out` directly. Either way `out` holds the
+/// result, sorted by (dist2, id), once the KBest is gone.
 class KBest {
  public:
+  static constexpr std::size_t kInline = 16;
+
   KBest(std::vector<Neighbor>& out, std::size_t k, float max_dist2)
-      : out_(out), k_(k), bound_(max_dist2) {
+      : out_(out), k_(k), bound_(k == 0 ? -1.0F : max_dist2), inline_(k <= kInline) {
     out_.clear();
   }
+  ~KBest() {
+    if (inline_) out_.assign(buf_, buf_ + n_);
+  }
+  KBest(const KBest&) = delete;
+  KBest& operator=(const KBest&) = delete;
+
   /// Current pruning bound: a candidate with dist2 > Bound() can never enter.
   float Bound() const { return bound_; }
   void Offer(const MapPoint& p, float d2, PointId id) {
-    if (d2 > bound_ || k_ == 0) return;
+    if (d2 > bound_) return;
     const Neighbor n{p, d2, id};
+    if (inline_) {
+      OfferInline(n);
+    } else {
+      OfferVector(n);
+    }
+  }
+
+ private:
+  void OfferInline(const Neighbor& n) {
+    if (n_ == k_) {
+      if (!NeighborLess(n, buf_[n_ - 1])) return;
+      --n_;
+    }
+    std::size_t i = n_;
+    for (; i > 0 && NeighborLess(n, buf_[i - 1]); --i) buf_[i] = buf_[i - 1];
+    buf_[i] = n;
+    if (++n_ == k_) bound_ = buf_[n_ - 1].dist2;
+  }
+  void OfferVector(const Neighbor& n) {
     if (out_.size() == k_) {
       if (!NeighborLess(n, out_.back())) return;
       out_.pop_back();
@@ -116,10 +148,12 @@ class KBest {
     if (out_.size() == k_) bound_ = out_.back().dist2;
   }
 
- private:
   std::vector<Neighbor>& out_;
   std::size_t k_;
   float bound_;
+  bool inline_;
+  std::size_t n_ = 0;
+  Neighbor buf_[kInline];
 };
 
 }  // namespace sextant::map

@@ -1,10 +1,12 @@
 // Map speed and memory. Run (Release build):
-//   build/map-release/tests/bench/map/sextant_map_bench
+//   build/rel/tests/bench/map/sextant_map_bench --benchmark_filter=Demo
+// All counters are process CPU time (ms_per_round, *_ms, *_us_per_scan).
 // Workload 1 is ikd-Tree's own demo workload; workload 2 a LIO workload on decoded scans of the real
 // HDL-32E and VLS-128 captures (synthetic ring scans when ../shared is missing).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -21,7 +23,16 @@
 namespace sextant::map {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Phase timers read the process CPU clock (this thread plus the rebuild worker): on the shared,
+// loaded machine wall time mostly measures waiting for a core.
+struct Clock {
+  using duration = std::chrono::nanoseconds;
+  static std::chrono::nanoseconds now() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec);
+  }
+};
 double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
 std::unique_ptr<PointMap> MakeMap(int kind) {

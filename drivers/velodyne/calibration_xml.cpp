@@ -1,5 +1,6 @@
 // VeloView / Velodyne db.xml (boost serialization) calibration reader. Only the elements we use
 // are read; lengths in the file are centimetres.
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -65,6 +66,25 @@ Status ReadLaser(std::string_view px, std::size_t index, VelodyneLaserCalibratio
   return Status::Ok();
 }
 
+// The top-level <minIntensity_> / <maxIntensity_> lists (one <item> per laser id, HDL-64E
+// intensity range) into `cal`, clamped to 0-255; absent lists leave the defaults.
+void ReadIntensityList(std::string_view text, std::string_view tag, bool is_max,
+                       VelodyneCalibration* cal) {
+  std::string_view list;
+  if (!FindElement(text, tag, &list)) return;
+  std::size_t laser = 0;
+  for (std::string_view rest = list; laser < cal->lasers.size(); ++laser) {
+    std::string_view item;
+    if (!FindElement(rest, "item", &item)) break;
+    double v = 0.0;
+    if (ParseNumber(item, &v)) {
+      const auto u = static_cast<std::uint8_t>(std::fmin(std::fmax(v, 0.0), 255.0));
+      (is_max ? cal->lasers[laser].max_intensity : cal->lasers[laser].min_intensity) = u;
+    }
+    rest = rest.substr(rest.find("</item>") + 7);
+  }
+}
+
 }  // namespace
 
 Result<VelodyneCalibration> ParseVeloViewXmlCalibration(std::string_view text) {
@@ -99,6 +119,10 @@ Result<VelodyneCalibration> ParseVeloViewXmlCalibration(std::string_view text) {
   if (cal.lasers.empty()) {
     return Status(StatusCode::kCorruptData, "no <px> laser entries in the XML calibration");
   }
+  const std::size_t points = text.find("<points_");
+  const std::string_view head = text.substr(0, points);  // the lists precede the laser entries
+  ReadIntensityList(head, "minIntensity_", false, &cal);
+  ReadIntensityList(head, "maxIntensity_", true, &cal);
   return cal;
 }
 

@@ -26,8 +26,10 @@ std::uint16_t U16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0
 
 bool IsDual(VelodyneModel model, const std::uint8_t* data) {
   if (model == VelodyneModel::kHdl64eS2 || model == VelodyneModel::kHdl64eS3) {
-    // No return-mode byte: dual packets repeat the firing in columns (0,1) and (2,3).
-    return U16(data + 2) == U16(data + 202) && U16(data) == U16(data + 200);
+    // No return-mode byte: dual packets repeat the firing in columns (0,1) and (2,3), and the
+    // next firing (columns 4,5) has moved on; a packet whose azimuths are all equal is not dual.
+    return U16(data + 2) == U16(data + 202) && U16(data) == U16(data + 200) &&
+           U16(data + 2) != U16(data + 402);
   }
   return data[1204] == static_cast<std::uint8_t>(VelodyneReturnMode::kDual);
 }
@@ -77,6 +79,28 @@ Status VelodyneDecoder::SetModel(VelodyneModel model) {
   return Status(StatusCode::kInvalidArgument, def.status().message());
 }
 
+namespace {
+
+// The HDL-64E extras of one laser: near-range correction and intensity data, when present.
+template <typename Table>
+void SetHdl64Corrections(const VelodyneLaserCalibration& c, Table* t) {
+  // A laser without x/y values has no two-point calibration (the formula would then pull the
+  // near range towards 0 correction): keep the far correction alone for it.
+  t->near_range = c.dist_correction_x_m != 0.0 || c.dist_correction_y_m != 0.0;
+  t->dist_corr_x = static_cast<float>(c.dist_correction_x_m);
+  t->dist_corr_y = static_cast<float>(c.dist_correction_y_m);
+  const double f = 1.0 - c.focal_distance_m / 131.0;  // the manual: cm / 13100
+  t->focal_offset = static_cast<float>(256.0 * f * f);
+  t->focal_slope = static_cast<float>(c.focal_slope);
+  t->min_intensity = static_cast<float>(c.min_intensity);
+  t->max_intensity = static_cast<float>(c.max_intensity);
+  // Intensity data present (and a usable range: VeloView divides by max − min).
+  t->intensity = c.min_intensity < c.max_intensity &&
+                 (c.focal_slope != 0.0 || c.min_intensity != 0 || c.max_intensity != 255);
+}
+
+}  // namespace
+
 Status VelodyneDecoder::SetCalibration(const VelodyneCalibration& cal) {
   const auto n = static_cast<std::size_t>(VelodyneLaserCount(model_));
   if (cal.lasers.size() < n) {
@@ -91,6 +115,7 @@ Status VelodyneDecoder::SetCalibration(const VelodyneCalibration& cal) {
     return cal.lasers[a].vert_correction_deg < cal.lasers[b].vert_correction_deg;
   });
   constexpr double kDegToRad = 0.017453292519943295;
+  const bool is64 = model_ == VelodyneModel::kHdl64eS2 || model_ == VelodyneModel::kHdl64eS3;
   for (std::size_t i = 0; i < n; ++i) {
     const VelodyneLaserCalibration& c = cal.lasers[i];
     LaserTable& t = lasers_[i];
@@ -101,6 +126,7 @@ Status VelodyneDecoder::SetCalibration(const VelodyneCalibration& cal) {
     t.vert_offset = static_cast<float>(c.vert_offset_m);
     t.horiz_offset = static_cast<float>(c.horiz_offset_m);
     t.calibrated = true;
+    if (is64) SetHdl64Corrections(c, &t);
   }
   for (std::size_t rank = 0; rank < n; ++rank) lasers_[order[rank]].ring = static_cast<std::uint16_t>(rank);
   return Status::Ok();
@@ -158,7 +184,10 @@ TimeNs VelodyneDecoder::PacketBaseTime(const std::uint8_t* data, TimeNs capture_
     ++stats_.bad_timestamp;
     return capture_time;
   }
-  return ResolveTopOfHour(us, capture_time);
+  // The stamp is resolved to a full time first, then moved back to the first firing in signed
+  // time: a VLS-128 packet stamped 3 µs past the hour starts 5 µs before it (previous hour).
+  const auto lead = static_cast<TimeNs>(std::llround(layouts_->traits.stamp_after_first_firing_ns));
+  return ResolveTopOfHour(us, capture_time) - lead;
 }
 
 void VelodyneDecoder::DecodeKnown(const std::uint8_t* data, TimeNs capture_time,
@@ -187,7 +216,7 @@ void VelodyneDecoder::ComputeAzimuths(const std::uint8_t* data, bool dual, TimeN
   const int groups = layout.groups;
   for (int b = 11; b >= 0; --b) {  // the first block of each group wins
     const std::size_t g = layout.group[static_cast<std::size_t>(b)];
-    az->group_azimuth[g] = static_cast<float>(U16(data + 100 * b + 2));
+    az->group_azimuth[g] = static_cast<float>(velodyne_internal::NormalizeAzimuth(U16(data + 100 * b + 2)));
   }
   std::array<float, 12> step{};
   for (int g = 0; g + 1 < groups; ++g) {

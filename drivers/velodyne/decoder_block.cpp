@@ -1,4 +1,5 @@
 // One block of a data packet: 32 channels → points (dual pairing, calibration, time, azimuth).
+#include "decoder_geometry.hpp"
 #include "decoder_internal.hpp"
 #include "layout.hpp"
 #include "sextant/drivers/velodyne.hpp"
@@ -61,13 +62,13 @@ void VelodyneDecoder::DecodeBlock(const std::uint8_t* data, int b, bool dual, Ti
     ++stats_.empty_dual_blocks;
     return;
   }
-  const std::uint16_t raw_az = U16(blk + 2);
+  const std::uint16_t raw_az = velodyne_internal::NormalizeAzimuth(U16(blk + 2));
   const int bank = BankOf(traits, traits.lasers, U16(blk));
   if (bank < 0) {
     ++stats_.bad_flag_blocks;
     return;
   }
-  if (raw_az >= 36000) {
+  if (raw_az >= 36000) {  // 36000 itself is 360° = 0° (real HDL-32E data has it)
     ++stats_.bad_azimuth_blocks;
     return;
   }
@@ -118,23 +119,15 @@ void VelodyneDecoder::DecodeBlock(const std::uint8_t* data, int b, bool dual, Ti
     a = velodyne_internal::WrapUnits(a);
     float cs = 1.0F, sn = 0.0F;
     trig.At(velodyne_internal::WrapUnits(a - L.rot_units), &cs, &sn);
-    const float xy = d * L.cos_vert - L.vert_offset * L.sin_vert;
     VelodynePoint p;
-    p.x = xy * cs + L.horiz_offset * sn;
-    p.y = -xy * sn + L.horiz_offset * cs;
-    p.z = d * L.sin_vert + L.vert_offset * L.cos_vert;
-    if (veloview) {  // VeloView's frame is Y-forward: x_vv = −y, y_vv = x
-      const float x = p.x;
-      p.x = -p.y;
-      p.y = x;
-    }
+    Place(L, d, cs, sn, &p);
     p.distance_m = d;
     p.azimuth_deg = a * 0.01F;
     p.time = base + offset;
     p.laser = static_cast<std::uint16_t>(laser);
     p.ring = L.ring;
     p.block_azimuth = raw_az;
-    p.intensity = c[2];
+    p.intensity = L.intensity ? CorrectedIntensity(L, raw, c[2]) : c[2];
     p.return_index = index;
     p.flags = flags;
     out->push_back(p);

@@ -55,6 +55,15 @@ enum class VelodyneTimeSource : std::uint8_t {
   kCapture,
 };
 
+/// HDL-64E intensity correction from the calibration's focal distance/slope and min/max
+/// intensity (both variants add slope·|256(1 − F/131 m)² − 256(1 − raw/65535)²|, raw = the
+/// distance count). Thread-safety: a plain value.
+enum class VelodyneIntensityCorrection : std::uint8_t {
+  kNone,      ///< the reflectivity byte as sent
+  kVeloView,  ///< VeloView / S3 manual appendix F: rescale [min, max] to [0, 255], add, clamp [1, 255]
+  kClamp,     ///< ROS velodyne_pointcloud / foxglove: add to the raw byte, clamp to [min, max]
+};
+
 /// Decoder settings; every field has its default.
 struct VelodyneDecoderOptions {
   /// Sensor model; kUnknown = detect from product id, packet period and block structure.
@@ -74,6 +83,11 @@ struct VelodyneDecoderOptions {
   bool veloview_compatible = false;
   /// Interpolate the azimuth of each firing from the rotation rate (off: the block azimuth).
   bool interpolate_azimuth = true;
+  /// HDL-64E: apply the two-point near-range distance correction (dist_correction_x/y) of lasers
+  /// whose calibration has one (off: the far correction dist_correction alone, as VeloView does).
+  bool hdl64_near_range_correction = true;
+  /// HDL-64E: intensity correction (only lasers whose calibration carries focal/intensity data).
+  VelodyneIntensityCorrection hdl64_intensity = VelodyneIntensityCorrection::kVeloView;
 };
 
 /// Everything the decoder saw and did not turn into points, by reason. Thread-safety: plain value.
@@ -85,7 +99,7 @@ struct VelodyneDecodeStats {
   std::uint64_t long_packets = 0;        ///< payloads longer than 1206 bytes (decoded, rest ignored)
   std::uint64_t unknown_model = 0;       ///< packets dropped: model unknown and not detectable
   std::uint64_t bad_flag_blocks = 0;     ///< blocks whose flag is not a bank flag (dropped)
-  std::uint64_t bad_azimuth_blocks = 0;  ///< blocks with azimuth ≥ 36000 (dropped)
+  std::uint64_t bad_azimuth_blocks = 0;  ///< blocks with azimuth > 36000 (dropped; 36000 = 0°)
   std::uint64_t zero_distance = 0;       ///< returns with distance 0 (no return)
   std::uint64_t below_min_range = 0;     ///< returns closer than min_range_m
   std::uint64_t above_max_range = 0;     ///< returns farther than max_range_m
@@ -172,6 +186,14 @@ class VelodyneDecoder {
     float horiz_offset = 0.0F;  ///< metres
     std::uint16_t ring = 0;     ///< rank by elevation
     bool calibrated = false;    ///< present in the calibration
+    bool near_range = false;    ///< HDL-64E two-point near-range correction applies
+    bool intensity = false;     ///< HDL-64E intensity correction applies
+    float dist_corr_x = 0.0F;   ///< metres, near-range correction at 2.4 m (lateral)
+    float dist_corr_y = 0.0F;   ///< metres, near-range correction at 1.93 m (forward)
+    float focal_offset = 0.0F;  ///< 256·(1 − focal distance / 131 m)²
+    float focal_slope = 0.0F;   ///< intensity gain per unit of focal term
+    float min_intensity = 0.0F;    ///< calibration's intensity range low end
+    float max_intensity = 255.0F;  ///< calibration's intensity range high end
   };
   /// Per-packet azimuth state: group azimuths and steps.
   struct PacketAzimuths;
@@ -185,6 +207,10 @@ class VelodyneDecoder {
   void DecodeBlock(const std::uint8_t* data, int block, bool dual, TimeNs base,
                    const PacketAzimuths& az, std::vector<VelodynePoint>* out);
   bool Keep(float distance);
+  void Place(const LaserTable& laser, float distance, float cos_az, float sin_az,
+             VelodynePoint* p) const;
+  std::uint8_t CorrectedIntensity(const LaserTable& laser, std::uint16_t raw,
+                                  std::uint8_t reflectivity) const;
 
   VelodyneDecoderOptions options_;
   VelodyneModel model_ = VelodyneModel::kUnknown;

@@ -41,12 +41,12 @@ struct VelodyneLaserCalibration {
   double rot_correction_deg = 0.0;     ///< azimuth offset δ (subtracted from the azimuth)
   double vert_correction_deg = 0.0;    ///< elevation ω
   double dist_correction_m = 0.0;      ///< added to the measured distance
-  double dist_correction_x_m = 0.0;    ///< HDL-64E near-range x correction (kept, not applied)
-  double dist_correction_y_m = 0.0;    ///< HDL-64E near-range y correction (kept, not applied)
+  double dist_correction_x_m = 0.0;    ///< HDL-64E near-range correction at 2.4 m, lateral
+  double dist_correction_y_m = 0.0;    ///< HDL-64E near-range correction at 1.93 m, forward
   double vert_offset_m = 0.0;          ///< vertical offset of the laser's origin
   double horiz_offset_m = 0.0;         ///< horizontal offset of the laser's origin
-  double focal_distance_m = 0.0;       ///< intensity focal distance (kept, not applied)
-  double focal_slope = 0.0;            ///< intensity focal slope (kept, not applied)
+  double focal_distance_m = 0.0;       ///< HDL-64E intensity focal distance
+  double focal_slope = 0.0;            ///< HDL-64E intensity focal slope
   std::uint8_t min_intensity = 0;      ///< HDL-64E intensity range low end
   std::uint8_t max_intensity = 255;    ///< HDL-64E intensity range high end
 };

@@ -13,9 +13,11 @@ constexpr std::int64_t kHourUs = 3'600'000'000LL;
 
 bool LooksDual(const VelodynePacketInfo& info) {
   if (info.return_mode == static_cast<std::uint8_t>(VelodyneReturnMode::kDual)) return true;
-  // Dual packets repeat each azimuth in block pairs.
+  // Dual packets repeat each azimuth in block pairs, and successive pairs are distinct firings
+  // (a packet whose blocks all carry one azimuth, e.g. zeros or a stopped head, is not dual).
   for (std::size_t b = 0; b < 12; b += 2) {
     if (info.azimuths[b] != info.azimuths[b + 1]) return false;
+    if (b + 2 < 12 && info.azimuths[b] == info.azimuths[b + 2]) return false;
   }
   return true;
 }

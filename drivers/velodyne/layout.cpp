@@ -151,6 +151,9 @@ ModelTraits TraitsOf(VelodyneModel model) noexcept {
   t.bank_flags = model == VelodyneModel::kHdl64eS2 || model == VelodyneModel::kHdl64eS3 ||
                  model == VelodyneModel::kVls128;
   t.sixteen_per_firing = model == VelodyneModel::kVlp16 || model == VelodyneModel::kPuckHiRes;
+  // VLS-128: the top of the hour is aligned with the 4th firing group (lasers 24-31) of the
+  // sequence; with our channel time that is 3 × 2.665 µs (8.7 µs in decoders using 2.89 µs).
+  if (model == VelodyneModel::kVls128) t.stamp_after_first_firing_ns = Vls128LaserOffsetNs(24);
   return t;
 }
 

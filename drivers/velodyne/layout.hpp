@@ -20,6 +20,10 @@ struct ModelTraits {
   double distance_unit_m = 0.002; ///< metres per distance count
   bool bank_flags = false;        ///< laser = 32·bank(flag) + channel (HDL-64E, VLS-128)
   bool sixteen_per_firing = false;  ///< VLP-16 / Hi-Res: channel j is laser j mod 16
+  /// How far the packet's µs-past-the-hour stamp lies after its first firing, ns (VLS-128: the
+  /// stamp marks the start of the 4th firing group, so the first firings of a packet stamped just
+  /// after the hour belong to the previous hour; 0 for the other models).
+  double stamp_after_first_firing_ns = 0.0;
 };
 
 ModelTraits TraitsOf(VelodyneModel model) noexcept;
@@ -52,6 +56,12 @@ std::uint16_t FlagOfBank(int bank) noexcept;
 /// The bank the sensor writes into block `block` (0 for models without banks; HDL-64E upper/lower
 /// alternate; VLS-128 banks cycle per block, per block pair in dual mode); −1 for unused blocks.
 int StandardBank(VelodyneModel model, bool dual, int block) noexcept;
+
+/// A block azimuth with 36000 (360°, sent by real HDL-32E units) folded to 0; other values as
+/// they are (≥ 36000 stays invalid).
+inline std::uint16_t NormalizeAzimuth(std::uint16_t raw) noexcept {
+  return raw == 36000 ? std::uint16_t{0} : raw;
+}
 
 /// The laser id of channel `channel` in a block of bank `bank`.
 inline int LaserOf(const ModelTraits& traits, int bank, int channel) noexcept {

@@ -17,6 +17,7 @@ VelodynePacketLayout VelodynePacketLayoutOf(VelodyneModel model, bool dual) {
   out.group_period_ns = in.group_period_ns;
   out.packet_period_ns = NominalPacketPeriodNs(model, dual);
   out.distance_unit_m = traits.distance_unit_m;
+  out.stamp_after_first_firing_ns = traits.stamp_after_first_firing_ns;
   out.role = in.role;
   out.partner = in.partner;
   out.group = in.group;

@@ -1,6 +1,8 @@
 sextant_add_gtest(sextant_velodyne_test
   calibration_test.cpp
   decoder_test.cpp
+  edge_cases_test.cpp
+  hdl64_corrections_test.cpp
   models_test.cpp
   position_test.cpp
   scan_test.cpp

@@ -2,6 +2,7 @@
 // model and return mode (the decoder is the reference for what the bytes mean).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -88,7 +89,8 @@ TEST(VelodyneEncoder, RoundTripEveryModelAndReturnMode) {
         ASSERT_TRUE(EncodeVelodyneDataPacket(model, in, &bytes).ok()) << what;
         ASSERT_EQ(bytes.size(), kVelodyneDataPacketSize);
         VelodyneDecoder decoder = MakeDecoder(model);
-        const TimeNs base = 5 * kHour + MicrosecondsToNs(in.device_time_us);
+        const TimeNs base = 5 * kHour + MicrosecondsToNs(in.device_time_us) -
+                            std::llround(layout.stamp_after_first_firing_ns);
         std::vector<VelodynePoint> points;
         decoder.Decode(bytes.data(), bytes.size(), base + 400'000, &points);
         ASSERT_EQ(decoder.stats().bad_flag_blocks + decoder.stats().uncalibrated_lasers, 0U) << what;

@@ -3,6 +3,7 @@
 // reflectivity byte of a channel without a return is not in any point).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ struct ReencodeCounts {
   int parse_identical = 0;    ///< parse → encode equals the capture
   int rebuild_identical = 0;  ///< decode → rebuild → encode equals the capture
   int rebuild_identical_but_empty_reflectivity = 0;  ///< equal once no-return channels are zeroed
-  int azimuth_36000 = 0;  ///< packets with a block azimuth of 36000, which the decoder drops
+  int azimuth_36000 = 0;  ///< packets with a block azimuth of 36000 (decoded as 0°)
 };
 
 // The captured bytes with the reflectivity of every zero-distance channel set to 0.
@@ -58,19 +59,28 @@ ReencodeCounts Reencode(const std::string& path, VelodyneModel model) {
     points.clear();
     const std::uint64_t bad_before = decoder->stats().bad_azimuth_blocks;
     decoder->Decode(bytes.data(), bytes.size(), packet.time, &points);
-    if (decoder->stats().bad_azimuth_blocks != bad_before) {
-      ++n.azimuth_36000;  // its points were dropped: nothing to rebuild the block from
-      continue;
+    EXPECT_EQ(decoder->stats().bad_azimuth_blocks, bad_before);  // 36000 is 0°, not bad
+    // The rebuilt packet says 0 where the sensor said 36000 (the same angle); all else equal.
+    std::vector<std::uint8_t> expected = ZeroEmptyReflectivity(bytes);
+    bool has_36000 = false;
+    for (std::size_t blk = 0; blk < 12; ++blk) {
+      std::uint8_t* az = expected.data() + 100 * blk + 2;
+      if (az[0] == 0xA0 && az[1] == 0x8C) {  // 36000 little-endian
+        az[0] = az[1] = 0;
+        has_36000 = true;
+      }
     }
+    n.azimuth_36000 += has_36000;
     VelodyneDataPacketContent rebuilt;
     rebuilt.return_mode = parsed ? parsed->return_mode : VelodyneReturnMode::kStrongest;
     rebuilt.device_time_us = parsed ? parsed->device_time_us : 0;
     for (std::size_t b = 0; b < 12; ++b) rebuilt.blocks[b].azimuth = parsed ? parsed->blocks[b].azimuth : 0;
-    const TimeNs base = ResolveTopOfHour(rebuilt.device_time_us, packet.time);
+    const TimeNs base = ResolveTopOfHour(rebuilt.device_time_us, packet.time) -
+                        std::llround(layout.stamp_after_first_firing_ns);
     if (testing::ReconstructContent(layout, points, base, &rebuilt) != 0) continue;
     if (!EncodeVelodyneDataPacket(model, rebuilt, &out).ok()) continue;
     if (out == bytes) ++n.rebuild_identical;
-    if (out == ZeroEmptyReflectivity(bytes)) ++n.rebuild_identical_but_empty_reflectivity;
+    if (out == expected) ++n.rebuild_identical_but_empty_reflectivity;
   }
   return n;
 }
@@ -84,7 +94,7 @@ void ExpectReencodes(const std::string& relative, VelodyneModel model) {
               n.rebuild_identical_but_empty_reflectivity, n.azimuth_36000);
   ASSERT_GT(n.packets, 0);
   EXPECT_EQ(n.parse_identical, n.packets) << relative;
-  EXPECT_EQ(n.rebuild_identical_but_empty_reflectivity + n.azimuth_36000, n.packets) << relative;
+  EXPECT_EQ(n.rebuild_identical_but_empty_reflectivity, n.packets) << relative;
   EXPECT_LE(n.azimuth_36000, 1) << relative;  // seen once, in the HDL-32E monterey capture
 }
 

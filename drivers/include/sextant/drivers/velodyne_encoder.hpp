@@ -34,7 +34,8 @@ struct VelodyneBlockContent {
 /// Everything a data packet carries besides what the model fixes. Thread-safety: a plain value.
 struct VelodyneDataPacketContent {
   std::array<VelodyneBlockContent, 12> blocks{};  ///< VLS-128 dual blocks 8-11 are ignored
-  std::uint32_t device_time_us = 0;   ///< µs past the hour of the first firing, < 3.6e9
+  std::uint32_t device_time_us = 0;   ///< µs past the hour, < 3.6e9: of the first firing, plus
+                                      ///< layout stamp_after_first_firing_ns (VLS-128)
   VelodyneReturnMode return_mode = VelodyneReturnMode::kStrongest;  ///< byte 1204 (not HDL-64E)
   std::uint8_t hdl64_status_type = 0;   ///< HDL-64E only: byte 1204 (status type)
   std::uint8_t hdl64_status_value = 0;  ///< HDL-64E only: byte 1205 (status value)

@@ -28,6 +28,9 @@ struct VelodynePacketLayout {
   double group_period_ns = 0.0;      ///< time from one group's start to the next's
   TimeNs packet_period_ns = 0;       ///< time from one packet's start to the next's
   double distance_unit_m = 0.0;      ///< metres per distance count
+  /// The packet's µs-past-the-hour stamp minus the time of its first firing, ns: 0 except
+  /// VLS-128, whose stamp marks the start of the 4th firing group (7.995 µs after the first).
+  double stamp_after_first_firing_ns = 0.0;
   std::array<VelodyneBlockRole, 12> role{};  ///< per block
   std::array<std::int8_t, 12> partner{};     ///< dual partner block, −1 if none
   std::array<std::uint8_t, 12> group{};      ///< firing group of each block

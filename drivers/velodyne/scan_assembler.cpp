@@ -1,4 +1,6 @@
 // Scan assembly: cut on the block azimuth crossing an angle, or on absolute time boundaries.
+// Points are appended in runs between cuts (one range copy per run, not per point), into buffers
+// reserved from the previous scan's size or recycled by the caller.
 #include <algorithm>
 #include <cmath>
 
@@ -6,6 +8,9 @@
 
 namespace sextant::drivers {
 namespace {
+
+// Recycled buffers kept at most: a consumer holds one or two scans at a time.
+constexpr std::size_t kMaxSpareBuffers = 4;
 
 TimeNs FloorTo(TimeNs t, TimeNs period) {
   TimeNs q = t / period;
@@ -23,25 +28,46 @@ VelodyneScanAssembler::VelodyneScanAssembler(VelodyneScanOptions options) : opti
   if (options_.scan_period_ns <= 0) options_.scan_period_ns = 100'000'000;
 }
 
-bool VelodyneScanAssembler::StartsNewScan(const VelodynePoint& p) const {
-  if (current_.points.empty()) return false;
+bool VelodyneScanAssembler::StartsNewScan(const VelodynePoint& p, std::uint32_t last_rel) const {
   if (options_.cut == VelodyneScanCut::kTime) {
     return p.time >= current_boundary_ + options_.scan_period_ns || p.time < current_boundary_;
   }
-  const std::uint32_t rel = (p.block_azimuth + 36000U - cut_raw_) % 36000U;
-  return has_last_ && rel < last_rel_azimuth_;
+  return RelativeAzimuth(p) < last_rel;
+}
+
+std::size_t VelodyneScanAssembler::NextCut(const std::vector<VelodynePoint>& points,
+                                           std::size_t from) const {
+  for (std::size_t j = from; j < points.size(); ++j) {
+    if (StartsNewScan(points[j], RelativeAzimuth(points[j - 1]))) return j;
+  }
+  return points.size();
 }
 
 void VelodyneScanAssembler::Add(const std::vector<VelodynePoint>& points,
                                 std::vector<VelodyneScan>* done) {
-  for (const VelodynePoint& p : points) {
-    if (StartsNewScan(p)) Emit(done);
-    if (current_.points.empty() && options_.cut == VelodyneScanCut::kTime) {
-      current_boundary_ = FloorTo(p.time, options_.scan_period_ns);
+  std::size_t i = 0;
+  while (i < points.size()) {
+    const VelodynePoint& first = points[i];
+    if (!current_.points.empty() && has_last_ && StartsNewScan(first, last_rel_azimuth_)) {
+      Emit(done);
     }
-    current_.points.push_back(p);
-    last_rel_azimuth_ = (p.block_azimuth + 36000U - cut_raw_) % 36000U;
+    if (current_.points.empty()) {
+      if (options_.cut == VelodyneScanCut::kTime) {
+        current_boundary_ = FloorTo(first.time, options_.scan_period_ns);
+      }
+      earliest_ = latest_ = first.time;
+    }
+    const std::size_t end = NextCut(points, i + 1);
+    for (std::size_t j = i; j < end; ++j) {
+      earliest_ = std::min(earliest_, points[j].time);
+      latest_ = std::max(latest_, points[j].time);
+    }
+    const auto begin_it = points.begin() + static_cast<std::ptrdiff_t>(i);
+    current_.points.insert(current_.points.end(), begin_it,
+                           points.begin() + static_cast<std::ptrdiff_t>(end));
+    last_rel_azimuth_ = RelativeAzimuth(points[end - 1]);
     has_last_ = true;
+    i = end;
   }
 }
 
@@ -49,32 +75,37 @@ void VelodyneScanAssembler::Flush(std::vector<VelodyneScan>* done) {
   if (!current_.points.empty()) Emit(done);
 }
 
+void VelodyneScanAssembler::Recycle(VelodyneScan&& scan) {
+  if (spare_.size() >= kMaxSpareBuffers || scan.points.capacity() == 0) return;
+  scan.points.clear();
+  spare_.push_back(std::move(scan.points));
+}
+
 void VelodyneScanAssembler::Emit(std::vector<VelodyneScan>* done) {
-  TimeNs lo = current_.points.front().time, hi = lo;
-  for (const VelodynePoint& p : current_.points) {
-    lo = std::min(lo, p.time);
-    hi = std::max(hi, p.time);
-  }
-  current_.start_time = lo;
-  current_.end_time = hi;
+  current_.start_time = earliest_;
+  current_.end_time = latest_;
   current_.sequence = next_sequence_++;
   const std::size_t size = current_.points.size();
   done->push_back(std::move(current_));
   current_ = VelodyneScan{};
-  // The next scan is about as large: one allocation instead of a doubling series (each fresh
-  // page costs a fault; copies of 10 MB scans add up).
-  current_.points.reserve(size + size / 8);
+  if (!spare_.empty()) {
+    current_.points = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  // The next scan is about as large: one reservation instead of a doubling series (each fresh
+  // page costs a fault; copies of 10 MB scans add up). A recycled buffer usually has room.
+  const std::size_t want = size + size / 8;
+  if (current_.points.capacity() < want) current_.points.reserve(want);
 }
 
-Scan ToScan(const VelodyneScan& scan) {
-  Scan out;
-  out.start_time = scan.start_time;
-  out.end_time = scan.end_time;
-  out.sequence = scan.sequence;
-  out.points.resize(scan.points.size());
+void ToScan(const VelodyneScan& scan, Scan* out) {
+  out->start_time = scan.start_time;
+  out->end_time = scan.end_time;
+  out->sequence = scan.sequence;
+  out->points.resize(scan.points.size());
   for (std::size_t i = 0; i < scan.points.size(); ++i) {
     const VelodynePoint& v = scan.points[i];
-    Point& p = out.points[i];
+    Point& p = out->points[i];
     p.x = v.x;
     p.y = v.y;
     p.z = v.z;
@@ -85,6 +116,11 @@ Scan ToScan(const VelodyneScan& scan) {
     p.return_index = v.return_index;
     p.flags = v.flags;
   }
+}
+
+Scan ToScan(const VelodyneScan& scan) {
+  Scan out;
+  ToScan(scan, &out);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "sextant/drivers/velodyne.hpp"
 #include "sextant/drivers/velodyne_calibration.hpp"
 #include "sextant/drivers/velodyne_scan.hpp"
+#include "sextant/point.hpp"
 
 namespace {
 
@@ -77,6 +78,41 @@ void BM_DecodeAndAssemble(benchmark::State& state, const char* file, const char*
   }
   auto decoder = VelodyneDecoder::Create(Options(calibration));
   std::vector<VelodynePoint> points;
+  points.reserve(400);
+  // One assembler for the whole run, its scans handed back: the steady state of a live stream
+  // (the capture replays in a loop; the azimuth wraps as in one long recording).
+  sextant::drivers::VelodyneScanAssembler assembler;
+  std::vector<sextant::drivers::VelodyneScan> scans;
+  sextant::Scan engine_scan;
+  std::uint64_t total = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < c.payloads.size(); ++i) {
+      points.clear();
+      decoder->Decode(c.payloads[i].data(), c.payloads[i].size(), c.times[i], &points);
+      total += points.size();
+      assembler.Add(points, &scans);
+      for (auto& s : scans) {
+        sextant::drivers::ToScan(s, &engine_scan);
+        benchmark::DoNotOptimize(engine_scan.points.data());
+        assembler.Recycle(std::move(s));
+      }
+      scans.clear();
+    }
+  }
+  state.counters["points/s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
+}
+
+// The same without handing scans back (a consumer that keeps or frees them; ToScan by value,
+// one assembler per pass): every scan gets fresh memory. For comparison with the steady state.
+void BM_DecodeAndAssembleNoRecycle(benchmark::State& state, const char* file, const char* calibration) {
+  const Capture c = Load(file);
+  if (c.payloads.empty()) {
+    state.SkipWithError("capture not found (../shared missing?)");
+    return;
+  }
+  auto decoder = VelodyneDecoder::Create(Options(calibration));
+  std::vector<VelodynePoint> points;
+  points.reserve(400);
   std::uint64_t total = 0;
   for (auto _ : state) {
     sextant::drivers::VelodyneScanAssembler assembler;
@@ -89,12 +125,11 @@ void BM_DecodeAndAssemble(benchmark::State& state, const char* file, const char*
       for (const auto& s : scans) benchmark::DoNotOptimize(sextant::drivers::ToScan(s).points.data());
       scans.clear();
     }
-    assembler.Flush(&scans);
   }
   state.counters["points/s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
 }
 
-// Scan assembly alone (points decoded beforehand), including ToScan.
+// Scan assembly alone (points decoded beforehand), including ToScan, in the steady state.
 void BM_Assemble(benchmark::State& state, const char* file, const char* calibration) {
   const Capture c = Load(file);
   if (c.payloads.empty()) {
@@ -106,17 +141,21 @@ void BM_Assemble(benchmark::State& state, const char* file, const char* calibrat
   for (std::size_t i = 0; i < c.payloads.size(); ++i) {
     decoder->Decode(c.payloads[i].data(), c.payloads[i].size(), c.times[i], &decoded[i]);
   }
+  sextant::drivers::VelodyneScanAssembler assembler;
+  std::vector<sextant::drivers::VelodyneScan> scans;
+  sextant::Scan engine_scan;
   std::uint64_t total = 0;
   for (auto _ : state) {
-    sextant::drivers::VelodyneScanAssembler assembler;
-    std::vector<sextant::drivers::VelodyneScan> scans;
     for (const auto& points : decoded) {
       total += points.size();
       assembler.Add(points, &scans);
-      for (const auto& s : scans) benchmark::DoNotOptimize(sextant::drivers::ToScan(s).points.data());
+      for (auto& s : scans) {
+        sextant::drivers::ToScan(s, &engine_scan);
+        benchmark::DoNotOptimize(engine_scan.points.data());
+        assembler.Recycle(std::move(s));
+      }
       scans.clear();
     }
-    assembler.Flush(&scans);
   }
   state.counters["points/s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
 }
@@ -127,9 +166,14 @@ BENCHMARK_CAPTURE(BM_Decode, VLP16_dual, "vlp16_dual_nebula_from_rosbag.pcap", n
 BENCHMARK_CAPTURE(BM_Decode, VLP32C, "vlp32c_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLP32.yaml");
 BENCHMARK_CAPTURE(BM_Decode, VLS128, "vls128_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLS128.yaml");
 BENCHMARK_CAPTURE(BM_DecodeAndAssemble, HDL32E_monterey, "hdl32e_strongest_veloview_monterey-first-100-packets.pcap", nullptr);
+BENCHMARK_CAPTURE(BM_DecodeAndAssemble, VLP16_single, "vlp16_strongest_fw0x21_veloview_vlp-16-test-90deg-1-50-frames.pcap", nullptr);
+BENCHMARK_CAPTURE(BM_DecodeAndAssemble, VLP16_dual, "vlp16_dual_nebula_from_rosbag.pcap", nullptr);
+BENCHMARK_CAPTURE(BM_DecodeAndAssemble, VLP32C, "vlp32c_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLP32.yaml");
+BENCHMARK_CAPTURE(BM_DecodeAndAssemble, VLS128, "vls128_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLS128.yaml");
+BENCHMARK_CAPTURE(BM_DecodeAndAssembleNoRecycle, HDL32E_monterey, "hdl32e_strongest_veloview_monterey-first-100-packets.pcap", nullptr);
+BENCHMARK_CAPTURE(BM_DecodeAndAssembleNoRecycle, VLS128, "vls128_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLS128.yaml");
 BENCHMARK_CAPTURE(BM_Assemble, HDL32E_monterey, "hdl32e_strongest_veloview_monterey-first-100-packets.pcap", nullptr);
 BENCHMARK_CAPTURE(BM_Assemble, VLS128, "vls128_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLS128.yaml");
-BENCHMARK_CAPTURE(BM_DecodeAndAssemble, VLS128, "vls128_strongest_nebula_from_rosbag.pcap", "nebula_calib_VLS128.yaml");
 
 }  // namespace
 BENCHMARK_MAIN();

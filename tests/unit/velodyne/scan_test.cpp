@@ -86,6 +86,47 @@ TEST(VelodyneScanAssembler, CutsByTime) {
   EXPECT_EQ(Total(scans), 450U);
 }
 
+TEST(VelodyneScanAssembler, RecycledBuffersServeLaterScansWithoutReallocation) {
+  VelodyneScanAssembler a;
+  std::vector<VelodyneScan> scans;
+  const auto pts = Sweep(360 * 12 + 5, 0, 100, 0);  // 12 sweeps of 360 points
+  std::vector<const VelodynePoint*> buffers;
+  std::vector<std::size_t> capacities;
+  Scan engine;
+  const Point* engine_buffer = nullptr;
+  std::size_t emitted = 0;
+  for (std::size_t i = 0; i < pts.size(); i += 40) {  // packets of 40 points
+    const std::vector<VelodynePoint> chunk(pts.begin() + static_cast<long>(i),
+                                           pts.begin() + static_cast<long>(std::min(pts.size(), i + 40)));
+    a.Add(chunk, &scans);
+    for (VelodyneScan& s : scans) {
+      ASSERT_EQ(s.points.size(), 360U);
+      EXPECT_EQ(s.sequence, emitted++);
+      EXPECT_EQ(s.start_time, s.points.front().time);
+      EXPECT_EQ(s.end_time, s.points.back().time);
+      buffers.push_back(s.points.data());
+      capacities.push_back(s.points.capacity());
+      ToScan(s, &engine);
+      ASSERT_EQ(engine.points.size(), 360U);
+      EXPECT_EQ(engine.points[359].x, s.points[359].x);
+      if (emitted > 1) {
+        EXPECT_EQ(engine.points.data(), engine_buffer);  // reused, not regrown
+      }
+      engine_buffer = engine.points.data();
+      a.Recycle(std::move(s));
+    }
+    scans.clear();
+  }
+  ASSERT_EQ(buffers.size(), 12U);
+  // From the third scan on, every scan is filled in a recycled buffer: the one handed back two
+  // scans earlier (the current scan's buffer is taken when its predecessor is emitted), and it
+  // never grew while filling (a reallocation would have changed the pointer and capacity).
+  for (std::size_t k = 3; k < buffers.size(); ++k) {
+    EXPECT_EQ(buffers[k], buffers[k - 2]) << k;
+    EXPECT_EQ(capacities[k], capacities[k - 2]) << k;
+  }
+}
+
 TEST(VelodyneScanAssembler, EmptyFlushEmitsNothing) {
   VelodyneScanAssembler a;
   std::vector<VelodyneScan> scans;

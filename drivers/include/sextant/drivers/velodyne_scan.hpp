@@ -39,8 +39,14 @@ struct VelodyneScan {
 
 /// The engine's view of a scan: positions, intensity, offsets from start_time, ring, return.
 Scan ToScan(const VelodyneScan& scan);
+/// The same into `out`, reusing its point buffer (no allocation once it is large enough).
+void ToScan(const VelodyneScan& scan, Scan* out);
 
 /// Groups decoded points into scans. Thread-safety: not thread-safe; one per stream.
+///
+/// Memory: a new scan reserves its predecessor's size (+1/8), so filling it never reallocates.
+/// Hand finished scans back with Recycle() and their buffers are reused: then steady-state
+/// assembly allocates nothing.
 class VelodyneScanAssembler {
  public:
   explicit VelodyneScanAssembler(VelodyneScanOptions options = {});
@@ -50,11 +56,19 @@ class VelodyneScanAssembler {
   void Add(const std::vector<VelodynePoint>& points, std::vector<VelodyneScan>* done);
   /// Emits the partial scan in progress, if it has points.
   void Flush(std::vector<VelodyneScan>* done);
+  /// Takes back a scan the caller is done with; its point buffer serves a later scan (at most a
+  /// few are kept, the rest freed).
+  void Recycle(VelodyneScan&& scan);
   /// Scans emitted so far.
   std::uint32_t scans_emitted() const noexcept { return next_sequence_; }
 
  private:
-  bool StartsNewScan(const VelodynePoint& p) const;
+  /// Index of the first of `points[from, n)` that starts a new scan, or n.
+  std::size_t NextCut(const std::vector<VelodynePoint>& points, std::size_t from) const;
+  bool StartsNewScan(const VelodynePoint& p, std::uint32_t last_rel) const;
+  std::uint32_t RelativeAzimuth(const VelodynePoint& p) const noexcept {
+    return (p.block_azimuth + 36000U - cut_raw_) % 36000U;
+  }
   void Emit(std::vector<VelodyneScan>* done);
 
   VelodyneScanOptions options_;
@@ -64,6 +78,9 @@ class VelodyneScanAssembler {
   std::uint32_t last_rel_azimuth_ = 0;  ///< (block azimuth − cut) mod 36000 of the last point
   TimeNs current_boundary_ = 0;         ///< kTime: start of the current period
   std::uint32_t next_sequence_ = 0;
+  TimeNs earliest_ = 0;                 ///< earliest firing in the current scan
+  TimeNs latest_ = 0;                   ///< latest firing in the current scan
+  std::vector<std::vector<VelodynePoint>> spare_;  ///< recycled point buffers (empty, reserved)
 };
 
 }  // namespace sextant::drivers

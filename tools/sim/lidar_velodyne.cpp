@@ -155,8 +155,10 @@ class VelodyneLidar final : public LidarModel {
 
   Status BuildPacket(TimeNs start, PoseCache& poses, const CastFunction& cast, SimDatagram* out) {
     drivers::VelodyneDataPacketContent c;
-    TimeNs us = start / 1000;
-    if (start % 1000 < 0) --us;  // floor: the device clock counts whole µs
+    // The stamp marks the layout's stamp point (VLS-128: the 4th firing group), not the start.
+    const TimeNs stamp = start + std::llround(layout_.stamp_after_first_firing_ns);
+    TimeNs us = stamp / 1000;
+    if (stamp % 1000 < 0) --us;  // floor: the device clock counts whole µs
     c.device_time_us = static_cast<std::uint32_t>(((us % kHourUs) + kHourUs) % kHourUs);
     c.return_mode = layout_.dual ? drivers::VelodyneReturnMode::kDual : drivers::VelodyneReturnMode::kStrongest;
     for (std::size_t b = 0; b < 12; ++b) {

@@ -56,9 +56,10 @@ class VelodyneLidarStream final : public LidarStream {
     Deliver(scans);
   }
   void Deliver(std::vector<Scan>* scans) {
-    for (const VelodyneScan& s : done_) {
+    for (VelodyneScan& s : done_) {
       scans->push_back(ToScan(s));
       points_out_ += s.points.size();
+      assembler_.Recycle(std::move(s));  // its buffer holds a later scan: no fresh 10 MB pages
     }
     done_.clear();
   }

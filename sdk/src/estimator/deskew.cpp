@@ -1,10 +1,63 @@
 #include "estimator/deskew.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
 
 #include "math/so3.hpp"
 
 namespace sextant::estimator {
+namespace {
+
+// Exp(φ)·v by Rodrigues on the vector (no 3×3 matrix built): v + a·(φ×v) + b·φ×(φ×v), with
+// a = sin θ/θ, b = (1 − cos θ)/θ² and the same small-angle series as math::Exp.
+Eigen::Vector3d RotateByExp(const Eigen::Vector3d& phi, const Eigen::Vector3d& v) {
+  const double theta2 = phi.squaredNorm();
+  double a = 1.0 - theta2 / 6.0;
+  double b = 0.5 - theta2 / 24.0;
+  if (theta2 >= 1e-12) {  // θ ≥ 1e-6, math::Exp's threshold
+    const double theta = std::sqrt(theta2);
+    a = std::sin(theta) / theta;
+    b = (1.0 - std::cos(theta)) / theta2;
+  }
+  const Eigen::Vector3d c = phi.cross(v);
+  return v + a * c + b * phi.cross(c);
+}
+
+// One knot seen from the IMU frame at the scan end: a point p_imu(t) at τ after the knot maps to
+//   p_end = M·Exp(ω τ)·p_imu + c + V τ + A τ²   (M = R_endᵀR_k, c = R_endᵀ(p_k − p_end), ...).
+struct EndFrameKnot {
+  TimeNs t = 0;
+  Eigen::Matrix3d m;
+  Eigen::Vector3d c;
+  Eigen::Vector3d v;
+  Eigen::Vector3d a;
+  Eigen::Vector3d omega;
+};
+
+std::vector<EndFrameKnot> ToEndFrame(const std::vector<ImuKnot>& knots, const Eigen::Matrix3d& r_end,
+                                     const Eigen::Vector3d& p_end) {
+  std::vector<EndFrameKnot> out(knots.size());
+  const Eigen::Matrix3d r_end_t = r_end.transpose();
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    const ImuKnot& k = knots[i];
+    out[i] = {k.t, r_end_t * k.rotation, r_end_t * (k.position - p_end), r_end_t * k.velocity,
+              0.5 * (r_end_t * k.accel_world), k.omega};
+  }
+  return out;
+}
+
+// Index of the last knot with t_k <= t (0 when t precedes all); `hint` is the previous answer:
+// points come in firing order, so the answer is usually the same knot or the next one.
+std::size_t KnotIndex(const std::vector<EndFrameKnot>& knots, TimeNs t, std::size_t hint) {
+  const std::size_t n = knots.size();
+  if (hint < n && knots[hint].t <= t && (hint + 1 == n || t < knots[hint + 1].t)) return hint;
+  auto it = std::upper_bound(knots.begin(), knots.end(), t, [](TimeNs time, const EndFrameKnot& k) { return time < k.t; });
+  return it == knots.begin() ? 0 : static_cast<std::size_t>(it - knots.begin()) - 1;
+}
+
+}  // namespace
 
 void PoseAt(const std::vector<ImuKnot>& knots, TimeNs t, Eigen::Matrix3d* rotation, Eigen::Vector3d* position) {
   // The last knot with knot.t <= t (the first when t precedes all).
@@ -27,17 +80,21 @@ std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const
   Eigen::Matrix3d r_end;
   Eigen::Vector3d p_end;
   PoseAt(knots, end_time, &r_end, &p_end);
+  const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end);
   const Eigen::Matrix3d& r_li = state.extrinsic_rotation;
+  const Eigen::Matrix3d r_il = r_li.transpose();
   const Eigen::Vector3d& p_li = state.extrinsic_translation;
+  std::size_t hint = 0;
   for (std::size_t i = 0; i < scan.points.size(); ++i) {
     const Point& pt = scan.points[i];
-    Eigen::Matrix3d r_t;
-    Eigen::Vector3d p_t;
-    PoseAt(knots, PointTime(scan.start_time, pt), &r_t, &p_t);
+    const TimeNs t = PointTime(scan.start_time, pt);
+    hint = KnotIndex(end_knots, t, hint);
+    const EndFrameKnot& k = end_knots[hint];
+    const double tau = NsToSeconds(t - k.t);
     const Eigen::Vector3d imu_t = r_li * Eigen::Vector3d(pt.x, pt.y, pt.z) + p_li;
-    // Into the world, back into the IMU frame at the end, then into the LiDAR frame.
-    const Eigen::Vector3d imu_end = r_end.transpose() * (r_t * imu_t + p_t - p_end);
-    out[i] = (r_li.transpose() * (imu_end - p_li)).cast<float>();
+    // Into the world at the point's time, back into the IMU frame at the end, into the LiDAR frame.
+    const Eigen::Vector3d imu_end = k.m * RotateByExp(k.omega * tau, imu_t) + k.c + (k.v + k.a * tau) * tau;
+    out[i] = (r_il * (imu_end - p_li)).cast<float>();
   }
   return out;
 }

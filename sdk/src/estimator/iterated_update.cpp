@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <vector>
 
 #include "math/so3.hpp"
 
@@ -19,16 +20,40 @@ StateMatrix InverseIterateJacobian(const StateVector& delta) {
   return j_inv;
 }
 
-// HᵀR⁻¹H and HᵀR⁻¹z, summed in measurement order (deterministic).
+// The columns of H with a non-zero entry: point-to-plane rows touch only the pose (and
+// extrinsic) blocks, so the products below skip the rest.
+std::vector<Eigen::Index> ActiveColumns(const MeasurementBatch& batch) {
+  std::vector<Eigen::Index> active;
+  for (Eigen::Index c = 0; c < kDof; ++c) {
+    if ((batch.h.col(c).array() != 0.0).any()) active.push_back(c);
+  }
+  return active;
+}
+
+// HᵀR⁻¹H and HᵀR⁻¹z, summed in measurement order (deterministic). Entries of inactive columns
+// are exactly zero, as the full product would give.
 void Information(const MeasurementBatch& batch, double default_variance, StateMatrix* hth,
                  StateVector* htz) {
   hth->setZero();
   htz->setZero();
+  const std::vector<Eigen::Index> active = ActiveColumns(batch);
+  const bool per_row = batch.variance.size() == batch.z.size();
   for (Eigen::Index j = 0; j < batch.z.size(); ++j) {
-    const double w = 1.0 / (batch.variance.size() == batch.z.size() ? batch.variance(j) : default_variance);
-    const auto row = batch.h.row(j);
-    hth->noalias() += w * row.transpose() * row;
-    htz->noalias() += w * row.transpose() * batch.z(j);
+    const double w = 1.0 / (per_row ? batch.variance(j) : default_variance);
+    for (const Eigen::Index a : active) {
+      const double wa = w * batch.h(j, a);
+      for (const Eigen::Index b : active) {
+        if (b > a) break;
+        (*hth)(a, b) += wa * batch.h(j, b);
+      }
+      (*htz)(a) += wa * batch.z(j);
+    }
+  }
+  for (const Eigen::Index a : active) {
+    for (const Eigen::Index b : active) {
+      if (b > a) break;
+      (*hth)(b, a) = (*hth)(a, b);
+    }
   }
 }
 

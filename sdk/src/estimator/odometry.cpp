@@ -61,6 +61,11 @@ map::MapConfig MakeMapConfig(const OdometryConfig& c) {
   return m;
 }
 
+// m: a point keeps its plane between iterates of one update while it moves less than this (a
+// tenth of the default map voxel; the plane of 5 neighbours spans ~1 m). Saves most of the
+// nearest-neighbour searches of the later iterates, which move points by millimetres.
+constexpr double kReassociateDistance = 0.1;
+
 class OdometryImpl final : public Odometry {
  public:
   OdometryImpl(const OdometryConfig& config, Logger logger, std::unique_ptr<map::PointMap> map)
@@ -78,6 +83,7 @@ class OdometryImpl final : public Odometry {
     matcher_.with_extrinsic = config.extrinsic_est_en && !config.lidar_only;  // unobservable without an IMU
     matcher_.variance = config.laser_point_cov;
     matcher_.threads = config.threads;
+    matcher_.reassociate_distance = kReassociateDistance;
     update_.max_iteration = config.max_iteration;
     update_.default_variance = config.laser_point_cov;
   }
@@ -427,9 +433,8 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   }
   const NavState prior = state_;
   const StateMatrix prior_covariance = covariance_;
-  const estimator::MeasurementModel model = [&](const NavState& iterate) {
-    return estimator::MatchScan(points, *map_, iterate, matcher_);
-  };
+  estimator::ScanMatcher matcher(points, *map_, matcher_);
+  const estimator::MeasurementModel model = [&](const NavState& iterate) { return matcher.Match(iterate); };
   const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update_, &state_, &covariance_);
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;

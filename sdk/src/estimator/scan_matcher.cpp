@@ -4,59 +4,71 @@
 #include <optional>
 #include <thread>
 
-#include "estimator/point_to_plane.hpp"
-
 namespace sextant::estimator {
 namespace {
 
-std::optional<PlaneResidual> MatchPoint(const Eigen::Vector3d& point, const map::PointMap& map,
-                                        const NavState& iterate, const ScanMatcherOptions& options,
-                                        std::vector<map::Neighbor>& neighbours,
-                                        std::vector<Eigen::Vector3d>& positions) {
-  const Eigen::Vector3d world = PointInWorld(iterate, point);
+/// Per-thread scratch space, reused across the points of a chunk.
+struct Scratch {
+  std::vector<map::Neighbor> neighbours;
+  std::vector<Eigen::Vector3d> positions;
+  std::size_t searches = 0;
+};
+
+// Searches the neighbours of `world` and fits their plane into `a`.
+void Associate(const Eigen::Vector3d& world, const map::PointMap& map, const ScanMatcherOptions& options,
+               Scratch& scratch, ScanMatcher::Association& a) {
+  ++scratch.searches;
+  a.searched = true;
+  a.searched_at = world;
+  a.has_plane = false;
   const map::MapPoint query{static_cast<float>(world.x()), static_cast<float>(world.y()),
                             static_cast<float>(world.z())};
   const auto k = static_cast<std::size_t>(options.num_neighbors);
-  map.Knn(query, k, options.max_neighbor_distance, neighbours);
-  if (neighbours.size() < k) return std::nullopt;
-  positions.clear();
-  for (const map::Neighbor& n : neighbours) positions.emplace_back(n.p.x, n.p.y, n.p.z);
-  const std::optional<Plane> plane = FitPlane(positions, options.plane_threshold);
-  if (!plane) return std::nullopt;
-  PlaneResidual residual = PointToPlaneResidual(iterate, point, *plane, options.with_extrinsic);
+  map.Knn(query, k, options.max_neighbor_distance, scratch.neighbours);
+  if (scratch.neighbours.size() < k) return;
+  scratch.positions.clear();
+  for (const map::Neighbor& n : scratch.neighbours) scratch.positions.emplace_back(n.p.x, n.p.y, n.p.z);
+  const std::optional<Plane> plane = FitPlane(scratch.positions, options.plane_threshold);
+  if (!plane) return;
+  a.has_plane = true;
+  a.plane = *plane;
+}
+
+std::optional<PlaneResidual> MatchPoint(const Eigen::Vector3d& point, const map::PointMap& map,
+                                        const NavState& iterate, const ScanMatcherOptions& options,
+                                        Scratch& scratch, ScanMatcher::Association& a) {
+  const Eigen::Vector3d world = PointInWorld(iterate, point);
+  const double reuse2 = options.reassociate_distance * options.reassociate_distance;
+  if (!a.searched || (world - a.searched_at).squaredNorm() > reuse2) Associate(world, map, options, scratch, a);
+  if (!a.has_plane) return std::nullopt;
+  PlaneResidual residual = PointToPlaneResidual(iterate, point, a.plane, options.with_extrinsic);
   if (!PassesResidualGate(residual.z / options.gate_scale, point)) return std::nullopt;
   return residual;
 }
 
-void MatchRange(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map, const NavState& iterate,
-                const ScanMatcherOptions& options, std::size_t begin, std::size_t end,
-                std::vector<std::optional<PlaneResidual>>& results) {
-  std::vector<map::Neighbor> neighbours;
-  std::vector<Eigen::Vector3d> positions;
-  for (std::size_t i = begin; i < end; ++i) {
-    results[i] = MatchPoint(points[i], map, iterate, options, neighbours, positions);
-  }
-}
-
 }  // namespace
 
-MeasurementBatch MatchScan(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
-                           const NavState& iterate, const ScanMatcherOptions& options) {
-  std::vector<std::optional<PlaneResidual>> results(points.size());
-  const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(options.threads), 1,
-                                                      std::max<std::size_t>(1, points.size() / 64));
-  if (threads == 1) {
-    MatchRange(points, map, iterate, options, 0, points.size(), results);
-  } else {
-    std::vector<std::thread> workers;
-    const std::size_t chunk = (points.size() + threads - 1) / threads;
-    for (std::size_t t = 0; t < threads; ++t) {
-      const std::size_t begin = t * chunk;
-      const std::size_t end = std::min(points.size(), begin + chunk);
-      workers.emplace_back([&, begin, end] { MatchRange(points, map, iterate, options, begin, end, results); });
+ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
+                         const ScanMatcherOptions& options)
+    : points_(points), map_(map), options_(options), associations_(points.size()) {}
+
+MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
+  std::vector<std::optional<PlaneResidual>> results(points_.size());
+  const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(options_.threads), 1,
+                                                      std::max<std::size_t>(1, points_.size() / 64));
+  const std::size_t chunk = (points_.size() + threads - 1) / threads;
+  std::vector<Scratch> scratch(threads);
+  auto run = [&](std::size_t t) {
+    const std::size_t end = std::min(points_.size(), (t + 1) * chunk);
+    for (std::size_t i = t * chunk; i < end; ++i) {
+      results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i]);
     }
-    for (std::thread& w : workers) w.join();
-  }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
+  run(0);  // the calling thread takes the first chunk
+  for (std::thread& w : workers) w.join();
+  for (const Scratch& s : scratch) searches_ += s.searches;
   std::size_t count = 0;
   for (const auto& r : results) {
     if (r) ++count;
@@ -64,7 +76,7 @@ MeasurementBatch MatchScan(const std::vector<Eigen::Vector3d>& points, const map
   MeasurementBatch batch;
   batch.z.resize(static_cast<Eigen::Index>(count));
   batch.h.resize(static_cast<Eigen::Index>(count), kDof);
-  batch.variance = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(count), options.variance);
+  batch.variance = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(count), options_.variance);
   Eigen::Index row = 0;
   for (const auto& r : results) {
     if (!r) continue;
@@ -73,6 +85,11 @@ MeasurementBatch MatchScan(const std::vector<Eigen::Vector3d>& points, const map
     ++row;
   }
   return batch;
+}
+
+MeasurementBatch MatchScan(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
+                           const NavState& iterate, const ScanMatcherOptions& options) {
+  return ScanMatcher(points, map, options).Match(iterate);
 }
 
 }  // namespace sextant::estimator

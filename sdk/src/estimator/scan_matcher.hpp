@@ -10,6 +10,7 @@
 
 #include "estimator/iterated_update.hpp"
 #include "estimator/nav_state.hpp"
+#include "estimator/point_to_plane.hpp"
 #include "map/point_map.hpp"
 
 namespace sextant::estimator {
@@ -25,6 +26,39 @@ struct ScanMatcherOptions {
   /// Scales the residual a match may have under FAST-LIO's gate (1 = the gate as published;
   /// registration's coarse stages loosen it to widen the basin of convergence).
   double gate_scale = 1.0;
+  /// m: across the iterations of one update, a point keeps its neighbours' plane while the
+  /// iterate moves it less than this from where they were searched (0: search at every iterate).
+  double reassociate_distance = 0.0;
+};
+
+/// Matching of one scan over the iterations of its update. A point's nearest neighbours and plane
+/// are searched again only when the iterate has moved the point by more than
+/// `reassociate_distance` since they were last searched (FAST-LIO2 likewise keeps its
+/// correspondences between iterates); the residual and its Jacobian are always recomputed at the
+/// current iterate. Each point's association is its own slot, so the batch is the same for any
+/// thread count. Thread-safety: not thread-safe; `points` and `map` must outlive it unchanged.
+class ScanMatcher {
+ public:
+  ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map, const ScanMatcherOptions& options);
+  /// Measurements at `iterate`.
+  MeasurementBatch Match(const NavState& iterate);
+  /// Nearest-neighbour searches done so far (diagnostics).
+  std::size_t searches() const { return searches_; }
+
+  /// What a point was matched to when it was last searched.
+  struct Association {
+    bool searched = false;         ///< false until the first search
+    Eigen::Vector3d searched_at;   ///< world position of the point at that search
+    bool has_plane = false;        ///< a valid plane was found
+    Plane plane;                   ///< that plane
+  };
+
+ private:
+  const std::vector<Eigen::Vector3d>& points_;
+  const map::PointMap& map_;
+  ScanMatcherOptions options_;
+  std::vector<Association> associations_;
+  std::size_t searches_ = 0;
 };
 
 /// Measurements of `points` (LiDAR frame) against `map` at `iterate`.

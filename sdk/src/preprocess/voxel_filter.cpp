@@ -20,6 +20,48 @@ std::int64_t VoxelKey(std::int64_t x, std::int64_t y, std::int64_t z) {
   return (((x + kBias) & kMask) << 42) | (((y + kBias) & kMask) << 21) | ((z + kBias) & kMask);
 }
 
+// The best point of each voxel: nearest its centre, ties to the lower index.
+bool Better(const Keyed& a, const Keyed& b) {
+  if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
+  return a.index < b.index;
+}
+
+// An open-addressing table from voxel key to the voxel's best point so far. Which point wins a
+// voxel does not depend on the insertion order (Better is a total order), and the kept indices
+// are sorted at the end, so the result is the same as a sort by (key, dist2, index) would give.
+class VoxelTable {
+ public:
+  explicit VoxelTable(std::size_t points) {
+    std::size_t size = 16;
+    while (size < 2 * points) size *= 2;
+    slots_.assign(size, Keyed{0, 0.0F, kEmpty});
+    mask_ = size - 1;
+  }
+  void Offer(const Keyed& k) {
+    std::size_t slot = Hash(k.key) & mask_;
+    while (slots_[slot].index != kEmpty && slots_[slot].key != k.key) slot = (slot + 1) & mask_;
+    Keyed& s = slots_[slot];
+    if (s.index == kEmpty || Better(k, s)) s = k;
+  }
+  std::vector<std::uint32_t> SortedIndices() const {
+    std::vector<std::uint32_t> kept;
+    for (const Keyed& s : slots_) {
+      if (s.index != kEmpty) kept.push_back(s.index);
+    }
+    std::sort(kept.begin(), kept.end());
+    return kept;
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFU;
+  static std::size_t Hash(std::int64_t key) {
+    const std::uint64_t h = static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+  std::vector<Keyed> slots_;
+  std::size_t mask_ = 0;
+};
+
 }  // namespace
 
 std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& points, float leaf) {
@@ -30,27 +72,17 @@ std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& p
     }
     return kept;
   }
-  std::vector<Keyed> keyed;
-  keyed.reserve(points.size());
+  VoxelTable table(points.size());
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
     const Eigen::Vector3f cell = (p / leaf).array().floor();
     const Eigen::Vector3f centre = (cell.array() + 0.5F) * leaf;
-    keyed.push_back({VoxelKey(static_cast<std::int64_t>(cell.x()), static_cast<std::int64_t>(cell.y()),
-                              static_cast<std::int64_t>(cell.z())),
-                     (p - centre).squaredNorm(), i});
+    table.Offer({VoxelKey(static_cast<std::int64_t>(cell.x()), static_cast<std::int64_t>(cell.y()),
+                          static_cast<std::int64_t>(cell.z())),
+                 (p - centre).squaredNorm(), i});
   }
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) {
-    if (a.key != b.key) return a.key < b.key;
-    if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
-    return a.index < b.index;
-  });
-  for (std::size_t i = 0; i < keyed.size(); ++i) {
-    if (i == 0 || keyed[i].key != keyed[i - 1].key) kept.push_back(keyed[i].index);
-  }
-  std::sort(kept.begin(), kept.end());
-  return kept;
+  return table.SortedIndices();
 }
 
 }  // namespace sextant::preprocess

@@ -1,6 +1,7 @@
 // Voxel-grid downsampling that keeps raw points: in every occupied cube of side `leaf`, the point
-// nearest the cube centre survives (ties: the lower index). Deterministic by construction: voxels
-// are ordered by sorting their integer keys, never by hash iteration.
+// nearest the cube centre survives (ties: the lower index). Deterministic by construction: the
+// winner of a voxel is a total order on (distance, index), independent of the hash table's
+// insertion or iteration order, and the kept indices are returned sorted.
 #pragma once
 
 #include <Eigen/Core>

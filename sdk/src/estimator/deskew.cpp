@@ -11,15 +11,20 @@ namespace sextant::estimator {
 namespace {
 
 // Exp(φ)·v by Rodrigues on the vector (no 3×3 matrix built): v + a·(φ×v) + b·φ×(φ×v), with
-// a = sin θ/θ, b = (1 − cos θ)/θ² and the same small-angle series as math::Exp.
+// a = sin θ/θ, b = (1 − cos θ)/θ².
 Eigen::Vector3d RotateByExp(const Eigen::Vector3d& phi, const Eigen::Vector3d& v) {
-  const double theta2 = phi.squaredNorm();
-  double a = 1.0 - theta2 / 6.0;
-  double b = 0.5 - theta2 / 24.0;
-  if (theta2 >= 1e-12) {  // θ ≥ 1e-6, math::Exp's threshold
-    const double theta = std::sqrt(theta2);
+  const double t2 = phi.squaredNorm();
+  double a = 0.0;
+  double b = 0.0;
+  if (t2 < 1e-2) {
+    // θ < 0.1 rad (the usual rotation between IMU samples): the series to θ⁸, whose first
+    // omitted terms (θ¹⁰/11!, θ¹⁰/12!) are below 3e-18, without sqrt, sin and cos per point.
+    a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
+    b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
+  } else {
+    const double theta = std::sqrt(t2);
     a = std::sin(theta) / theta;
-    b = (1.0 - std::cos(theta)) / theta2;
+    b = (1.0 - std::cos(theta)) / t2;
   }
   const Eigen::Vector3d c = phi.cross(v);
   return v + a * c + b * phi.cross(c);

@@ -361,6 +361,8 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   kept.start_time = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
   kept.end_time = t_end;
   std::vector<std::uint32_t> kept_index;
+  kept.points.reserve(scan.points.size());
+  kept_index.reserve(scan.points.size());
   const double blind2 = config_.blind * config_.blind;
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
     const Point& p = scan.points[i];

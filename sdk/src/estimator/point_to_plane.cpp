@@ -8,32 +8,22 @@
 
 namespace sextant::estimator {
 
-namespace {
-
-// Least-squares w of A·w = −1 (rows of A: the neighbours). Up to kMaxFixedRows neighbours the
-// matrix lives on the stack: the fit runs for every point at every search.
-constexpr int kMaxFixedRows = 8;
-
-template <typename Matrix>
-Eigen::Vector3d SolveForW(const std::vector<Eigen::Vector3d>& neighbours) {
-  Matrix a(static_cast<Eigen::Index>(neighbours.size()), 3);
-  for (std::size_t i = 0; i < neighbours.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = neighbours[i].transpose();
-  using Vector = Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, 0, Matrix::MaxRowsAtCompileTime, 1>;
-  const Vector b = -Vector::Ones(a.rows());
-  return a.colPivHouseholderQr().solve(b);
-}
-
-}  // namespace
-
 std::optional<Plane> FitPlane(const std::vector<Eigen::Vector3d>& neighbours, double max_distance) {
   if (neighbours.size() < 3) return std::nullopt;
   // Solve A·w = −1 for w = u/d in the least-squares sense (planes through the origin are not
   // representable: d = 0 makes w infinite; map points are never all on such a plane in practice,
-  // and then the fit is simply rejected).
-  using FixedA = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxFixedRows, 3>;
-  const Eigen::Vector3d w = neighbours.size() <= static_cast<std::size_t>(kMaxFixedRows)
-                                ? SolveForW<FixedA>(neighbours)
-                                : SolveForW<Eigen::MatrixX3d>(neighbours);
+  // and then the fit is simply rejected). By the normal equations AᵀA·w = −Aᵀ1 (3×3, on the
+  // stack): this runs for every point at every search, and AᵀA stays well conditioned for
+  // neighbour patches (κ(A)² ≈ (range / patch size)², far below double precision's limit).
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d at1 = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& q : neighbours) {
+    ata.noalias() += q * q.transpose();
+    at1 += q;
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> solver(ata);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  const Eigen::Vector3d w = solver.solve(-at1);
   const double norm = w.norm();
   if (!std::isfinite(norm) || norm < 1e-12) return std::nullopt;
   Plane plane;

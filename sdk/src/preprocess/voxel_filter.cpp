@@ -31,17 +31,17 @@ bool Better(const Keyed& a, const Keyed& b) {
 // are sorted at the end, so the result is the same as a sort by (key, dist2, index) would give.
 class VoxelTable {
  public:
-  explicit VoxelTable(std::size_t points) {
-    std::size_t size = 16;
-    while (size < 2 * points) size *= 2;
-    slots_.assign(size, Keyed{0, 0.0F, kEmpty});
-    mask_ = size - 1;
-  }
+  // Starts small and doubles at half load: a scan has far fewer voxels than points, and a
+  // table that fits the cache is what makes this fast.
+  VoxelTable() { slots_.assign(1024, Keyed{0, 0.0F, kEmpty}); }
   void Offer(const Keyed& k) {
-    std::size_t slot = Hash(k.key) & mask_;
-    while (slots_[slot].index != kEmpty && slots_[slot].key != k.key) slot = (slot + 1) & mask_;
-    Keyed& s = slots_[slot];
-    if (s.index == kEmpty || Better(k, s)) s = k;
+    Keyed& s = Find(k.key);
+    if (s.index == kEmpty) {
+      s = k;
+      if (2 * ++used_ > slots_.size()) Grow();
+    } else if (Better(k, s)) {
+      s = k;
+    }
   }
   std::vector<std::uint32_t> SortedIndices() const {
     std::vector<std::uint32_t> kept;
@@ -54,12 +54,27 @@ class VoxelTable {
 
  private:
   static constexpr std::uint32_t kEmpty = 0xFFFFFFFFU;
+  Keyed& Find(std::int64_t key) {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t slot = Hash(key) & mask;
+    while (slots_[slot].index != kEmpty && slots_[slot].key != key) slot = (slot + 1) & mask;
+    return slots_[slot];
+  }
+  void Grow() {
+    std::vector<Keyed> old(2 * slots_.size(), Keyed{0, 0.0F, kEmpty});
+    old.swap(slots_);
+    for (const Keyed& k : old) {
+      if (k.index != kEmpty) Find(k.key) = k;
+    }
+  }
   static std::size_t Hash(std::int64_t key) {
-    const std::uint64_t h = static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ULL;
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    std::uint64_t h = static_cast<std::uint64_t>(key);  // splitmix64's finalizer: every key bit reaches the low bits
+    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<std::size_t>(h ^ (h >> 31));
   }
   std::vector<Keyed> slots_;
-  std::size_t mask_ = 0;
+  std::size_t used_ = 0;
 };
 
 }  // namespace
@@ -72,7 +87,7 @@ std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& p
     }
     return kept;
   }
-  VoxelTable table(points.size());
+  VoxelTable table;
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;

@@ -26,7 +26,7 @@ struct IkdNode {
   std::uint32_t id_lo = 0;           ///< low 32 bits of the point id
   std::uint16_t id_hi = 0;           ///< bits 32..47 of the point id
   std::uint8_t axis = 0;             ///< split axis 0..2
-  std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted
+  std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted | kNodePacked
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -38,6 +38,9 @@ static_assert(sizeof(IkdNode) == 60, "60 bytes per node keeps the map under 64 B
 
 inline constexpr std::uint8_t kNodeDeleted = 1U;      // this node's point is deleted
 inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole sub-tree is deleted
+// The sub-tree occupies exactly the indices [n, n + size) in pre-order (built that way and not
+// reshaped since), so a search may scan it as an array instead of walking it.
+inline constexpr std::uint8_t kNodePacked = 4U;
 
 /// Chunked node allocator. Thread-safety: none (owned by one tree).
 class IkdNodePool {
@@ -61,6 +64,15 @@ class IkdNodePool {
       chunks_.push_back(std::make_unique<IkdNode[]>(kChunkSize));
     }
     return high_water_++;
+  }
+  /// `count` consecutive indices from the high-water mark (a packed sub-tree), never the free list.
+  std::uint32_t AllocRange(std::uint32_t count) {
+    const std::uint32_t first = high_water_;
+    high_water_ += count;
+    while (chunks_.size() * std::size_t{kChunkSize} < high_water_) {
+      chunks_.push_back(std::make_unique<IkdNode[]>(kChunkSize));
+    }
+    return first;
   }
   void Free(std::uint32_t i) {
     (*this)[i].left = free_head_;

@@ -52,7 +52,7 @@ IkdTree::~IkdTree() = default;
 
 void IkdTree::MarkTreeDeleted(std::uint32_t n) {
   IkdNode& node = pool_[n];
-  node.flags = static_cast<std::uint8_t>(kNodeDeleted | kNodeTreeDeleted);
+  node.flags = static_cast<std::uint8_t>((node.flags & kNodePacked) | kNodeDeleted | kNodeTreeDeleted);
   node.invalid = node.size;
   node.range = EmptyBox();
 }
@@ -63,7 +63,7 @@ void IkdTree::PushDown(std::uint32_t n) {
   if ((node.flags & kNodeTreeDeleted) == 0) return;
   if (node.left != kNilNode) MarkTreeDeleted(node.left);
   if (node.right != kNilNode) MarkTreeDeleted(node.right);
-  node.flags = kNodeDeleted;
+  node.flags = static_cast<std::uint8_t>((node.flags & kNodePacked) | kNodeDeleted);
 }
 
 void IkdTree::PushDownPath(const std::vector<std::uint32_t>& path) {
@@ -118,23 +118,33 @@ void IkdTree::NoteCandidate(std::uint32_t n) {
 
 // ---------------------------------------------------------------- building and rebuilding
 
-std::uint32_t IkdTree::Materialize(const std::vector<MapEntry>& e,
-                                   const std::vector<std::uint8_t>& axes, std::size_t a,
-                                   std::size_t b) {
+// Builds [a, b) of a balanced order into `first` .. `first` + (b - a) - 1 in pre-order: every
+// sub-tree is packed (see kNodePacked).
+std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
+                                     const std::vector<std::uint8_t>& axes, std::size_t a,
+                                     std::size_t b, std::uint32_t first) {
   if (a >= b) return kNilNode;
   const std::size_t mid = a + (b - a) / 2;
-  const std::uint32_t i = pool_.Alloc();
-  const std::uint32_t l = Materialize(e, axes, a, mid);
-  const std::uint32_t r = Materialize(e, axes, mid + 1, b);
-  IkdNode& node = pool_[i];
+  const auto left_count = static_cast<std::uint32_t>(mid - a);
+  const std::uint32_t l = MaterializeAt(e, axes, a, mid, first + 1);
+  const std::uint32_t r = MaterializeAt(e, axes, mid + 1, b, first + 1 + left_count);
+  IkdNode& node = pool_[first];
   node = IkdNode{};
   node.p = e[mid].p;
   node.set_id(e[mid].id);
   node.axis = axes[mid];
+  node.flags = kNodePacked;
   node.left = l;
   node.right = r;
-  Update(i);
-  return i;
+  Update(first);
+  return first;
+}
+
+std::uint32_t IkdTree::Materialize(const std::vector<MapEntry>& e,
+                                   const std::vector<std::uint8_t>& axes) {
+  if (e.empty()) return kNilNode;
+  const std::uint32_t first = pool_.AllocRange(static_cast<std::uint32_t>(e.size()));
+  return MaterializeAt(e, axes, 0, e.size(), first);
 }
 
 void IkdTree::FreeRec(std::uint32_t n) {
@@ -162,7 +172,10 @@ void IkdTree::ReplaceSubtree(const std::vector<std::uint32_t>& path, std::uint32
       parent.right = new_root;
     }
   }
-  for (std::size_t i = path.size(); i > 0; --i) Update(path[i - 1]);
+  for (std::size_t i = path.size(); i > 0; --i) {
+    Update(path[i - 1]);
+    Unpack(path[i - 1]);
+  }
 }
 
 void IkdTree::RebuildInline(std::uint32_t n, const std::vector<std::uint32_t>& path) {
@@ -170,7 +183,7 @@ void IkdTree::RebuildInline(std::uint32_t n, const std::vector<std::uint32_t>& p
   scratch_.clear();
   CollectValid(n, scratch_);
   BuildBalancedOrder(scratch_, scratch_axes_);
-  const std::uint32_t fresh = Materialize(scratch_, scratch_axes_, 0, scratch_.size());
+  const std::uint32_t fresh = Materialize(scratch_, scratch_axes_);
   ReplaceSubtree(path, n, fresh);
   ++counters_.rebuilds_inline;
   if (scratch_.capacity() > 2U * config_.rebuild_parallel_min) {
@@ -206,7 +219,7 @@ void IkdTree::PollRebuild(bool wait) {
   const std::vector<std::uint32_t> path = std::move(job_path_);
   job_path_.clear();
   recording_ = false;
-  std::uint32_t fresh = Materialize(job->entries, job->axes, 0, job->entries.size());
+  std::uint32_t fresh = Materialize(job->entries, job->axes);
   for (const LoggedOp& op : log_) {
     path_.clear();
     if (op.is_insert) {
@@ -243,13 +256,15 @@ void IkdTree::MaybeRebalance() {
   }
 }
 
+// Pre-order into a fresh pool (consecutive indices): the copy is packed throughout.
 std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
   if (n == kNilNode) return kNilNode;
   const IkdNode& src = pool_[n];
-  const std::uint32_t l = CopyRec(src.left, to);
-  const std::uint32_t r = CopyRec(src.right, to);
   const std::uint32_t i = to.Alloc();
   to[i] = src;
+  to[i].flags = static_cast<std::uint8_t>(src.flags | kNodePacked);
+  const std::uint32_t l = CopyRec(src.left, to);
+  const std::uint32_t r = CopyRec(src.right, to);
   to[i].left = l;
   to[i].right = r;
   return i;
@@ -281,27 +296,45 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   leaf.p = e.p;
   leaf.set_id(e.id);
   leaf.axis = axis;
+  leaf.flags = kNodePacked;  // one node is trivially packed
   return i;
 }
 
 // One descent, no recursion: a new valid point changes each ancestor's attributes by +1 size and
 // a box expansion, so siblings are never touched (Update would read both children per level).
+// The same pass notes the highest actionable violator (top-down: the first one met); a child's
+// sibling has size - 1 - child size nodes, so only the path is read.
 void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   path_.clear();
   if (root == kNilNode) {
     root = NewLeaf(e, 0);
     return;
   }
+  bool check = recording_ && config_.rebuild_mode != RebuildMode::kNone;
+  bool inside_job = false;
   std::uint32_t n = root;
   for (;;) {
     if (recording_ && n == job_root_) log_.push_back({true, e, {}});
+    inside_job = inside_job || (JobActive() && n == job_root_);
     path_.push_back(n);
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
+    node.flags = static_cast<std::uint8_t>(node.flags & ~kNodePacked);  // a node joins from outside
     ++node.size;
     ExpandByPoint(node.range, e.p);
     const bool left = Coord(e.p, node.axis) < Coord(node.p, node.axis);
     const std::uint32_t child = left ? node.left : node.right;
+    check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
+    if (check) {
+      const std::uint32_t on_path = child == kNilNode ? 1U : pool_[child].size + 1U;
+      const std::uint32_t other = node.size - 1U - on_path;
+      if (ViolatesSizes(node, std::max(on_path, other)) && Actionable(node, inside_job)) {
+        candidate_.node = n;
+        candidate_.path.assign(path_.begin(), path_.end() - 1);
+        candidate_.inside_job = inside_job;
+        check = false;
+      }
+    }
     if (child == kNilNode) {
       const std::uint32_t leaf = NewLeaf(e, static_cast<std::uint8_t>((node.axis + 1) % 3));
       (left ? node.left : node.right) = leaf;
@@ -311,29 +344,9 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   }
 }
 
-// The highest actionable violator on the insert path (top-down: the first one found). A child's
-// sibling size is size - 1 - child size, so only the path itself is read.
-void IkdTree::NoteInsertCandidate() {
-  if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
-  bool inside_job = false;
-  for (std::size_t i = 0; i < path_.size(); ++i) {
-    const IkdNode& node = pool_[path_[i]];
-    inside_job = inside_job || (JobActive() && path_[i] == job_root_);
-    if (node.size < config_.balance_min_size) return;  // sizes only shrink further down
-    const std::uint32_t on_path = i + 1 < path_.size() ? pool_[path_[i + 1]].size : 1U;
-    const std::uint32_t other = node.size - 1U - on_path;
-    if (!ViolatesSizes(node, std::max(on_path, other)) || !Actionable(node, inside_job)) continue;
-    candidate_.node = path_[i];
-    candidate_.path.assign(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(i));
-    candidate_.inside_job = inside_job;
-    return;
-  }
-}
-
 void IkdTree::InsertEntry(const MapEntry& e) {
   candidate_.node = kNilNode;
   InsertAt(root_, e);
-  NoteInsertCandidate();
   path_.clear();
   MaybeRebalance();
 }
@@ -427,7 +440,7 @@ void IkdTree::Insert(const MapPoint* points, std::size_t count) {
       }
     }
     BuildBalancedOrder(scratch_, scratch_axes_);
-    root_ = Materialize(scratch_, scratch_axes_, 0, scratch_.size());
+    root_ = Materialize(scratch_, scratch_axes_);
     counters_.inserted += scratch_.size();
     std::vector<MapEntry>().swap(scratch_);
     std::vector<std::uint8_t>().swap(scratch_axes_);
@@ -516,6 +529,10 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
   for (;;) {
     const IkdNode& node = pool_[n];
+    if ((node.flags & kNodePacked) != 0 && node.size <= kScanMaxSize) {
+      KnnScan(n, q, best);
+      return;
+    }
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
     std::uint32_t near = kNilNode;
     std::uint32_t far = kNilNode;
@@ -547,6 +564,22 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
       near = far;
     }
     n = near;
+  }
+}
+
+// A small packed sub-tree is an array in pre-order: offer every valid point in index order, no
+// box tests, no child links. A tree-deleted label covers its own [j, j + size): skip it whole
+// (the flags below it are stale by design).
+void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
+  const std::uint32_t end = n + pool_[n].size;
+  for (std::uint32_t i = n; i < end;) {
+    const IkdNode& node = pool_[i];
+    if ((node.flags & kNodeTreeDeleted) != 0) {
+      i += node.size;
+      continue;
+    }
+    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+    ++i;
   }
 }
 
@@ -647,6 +680,7 @@ std::size_t IkdTree::Height() const { return HeightRec(root_); }
 bool IkdTree::CheckRec(std::uint32_t n) const {
   if (n == kNilNode) return true;
   const IkdNode& node = pool_[n];
+  if ((node.flags & kNodePacked) != 0 && !CheckPacked(n)) return false;
   if ((node.flags & kNodeTreeDeleted) != 0) {
     return node.invalid == node.size && (node.flags & kNodeDeleted) != 0;
   }
@@ -662,6 +696,20 @@ bool IkdTree::CheckRec(std::uint32_t n) const {
     Expand(range, pool_[c].range);
   }
   return size == node.size && invalid == node.invalid && SameBox(range, node.range);
+}
+
+// A packed sub-tree's pre-order must be exactly n, n + 1, ..., n + size - 1.
+bool IkdTree::CheckPacked(std::uint32_t n) const {
+  std::vector<std::uint32_t> stack{n};
+  std::uint32_t expect = n;
+  while (!stack.empty()) {
+    const std::uint32_t i = stack.back();
+    stack.pop_back();
+    if (i != expect++) return false;
+    if (pool_[i].right != kNilNode) stack.push_back(pool_[i].right);
+    if (pool_[i].left != kNilNode) stack.push_back(pool_[i].left);
+  }
+  return expect - n == pool_[n].size;
 }
 
 bool IkdTree::CheckInvariants() const { return CheckRec(root_); }

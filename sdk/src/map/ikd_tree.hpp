@@ -67,6 +67,9 @@ class IkdTree final : public PointMap {
     bool inside_job = false;
   };
 
+  /// Packed sub-trees up to this size are scanned as arrays by Knn.
+  static constexpr std::uint32_t kScanMaxSize = 48;
+
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);
   std::size_t DeleteRegion(const Region& r);
@@ -75,15 +78,20 @@ class IkdTree final : public PointMap {
   // Recursions.
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
   void InsertAt(std::uint32_t& root, const MapEntry& e);
-  void NoteInsertCandidate();
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const;
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;
   void CollectValid(std::uint32_t n, std::vector<MapEntry>& out) const;
   void FreeRec(std::uint32_t n);
-  std::uint32_t Materialize(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
-                            std::size_t a, std::size_t b);
+  std::uint32_t Materialize(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes);
+  std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
+                              std::size_t a, std::size_t b, std::uint32_t first);
+  void KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const;
+  bool CheckPacked(std::uint32_t n) const;
+  void Unpack(std::uint32_t n) {
+    pool_[n].flags = static_cast<std::uint8_t>(pool_[n].flags & ~kNodePacked);
+  }
   std::size_t HeightRec(std::uint32_t n) const;
   bool CheckRec(std::uint32_t n) const;
 

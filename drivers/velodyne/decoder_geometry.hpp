@@ -28,28 +28,40 @@ inline float NearCorrection(float far_corr, float near_corr, float along, float 
 }  // namespace velodyne_internal
 
 inline void VelodyneDecoder::Place(const LaserTable& L, float d, float cs, float sn,
-                            VelodynePoint* p) const {
+                                   VelodynePoint* p) const {
   // ROS frame: forward x = xy·cos α + h·sin α, left y = −(xy·sin α − h·cos α); the Velodyne
   // manuals' frame is Y-forward with X = xy·sin α − h·cos α (= −y), Y = x.
-  float dx = d, dy = d;
   if (L.near_range && options_.hdl64_near_range_correction) {
+    PlaceNearRange(L, d, cs, sn, p);
+  } else {
     const float xy = d * L.cos_vert - L.vert_offset * L.sin_vert;
-    const float lateral = std::fabs(xy * sn - L.horiz_offset * cs);
-    const float forward = std::fabs(xy * cs + L.horiz_offset * sn);
-    dx = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_x, lateral, velodyne_internal::kNearX);
-    dy = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_y, forward, velodyne_internal::kNearY);
+    p->x = xy * cs + L.horiz_offset * sn;
+    p->y = -xy * sn + L.horiz_offset * cs;
+    p->z = d * L.sin_vert + L.vert_offset * L.cos_vert;
   }
+  if (options_.veloview_compatible) {  // VeloView's frame is Y-forward: x_vv = −y, y_vv = x
+    const float x = p->x;
+    p->x = -p->y;
+    p->y = x;
+  }
+}
+
+inline void VelodyneDecoder::PlaceNearRange(const LaserTable& L, float d, float cs, float sn,
+                                            VelodynePoint* p) const {
+  // Each axis' distance is corrected at that axis' |coordinate| of the far-corrected return.
+  const float xy = d * L.cos_vert - L.vert_offset * L.sin_vert;
+  const float lateral = std::fabs(xy * sn - L.horiz_offset * cs);
+  const float forward = std::fabs(xy * cs + L.horiz_offset * sn);
+  const float dx = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_x, lateral,
+                                                         velodyne_internal::kNearX);
+  const float dy = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_y, forward,
+                                                         velodyne_internal::kNearY);
   const float xy_x = dx * L.cos_vert - L.vert_offset * L.sin_vert;  // for the lateral axis
   const float xy_y = dy * L.cos_vert - L.vert_offset * L.sin_vert;  // for the forward axis
   p->x = xy_y * cs + L.horiz_offset * sn;
   p->y = -xy_x * sn + L.horiz_offset * cs;
   // The manuals take z from the forward-corrected distance (asymmetric, but that is the model).
   p->z = dy * L.sin_vert + L.vert_offset * L.cos_vert;
-  if (options_.veloview_compatible) {  // VeloView's frame is Y-forward: x_vv = −y, y_vv = x
-    const float x = p->x;
-    p->x = -p->y;
-    p->y = x;
-  }
 }
 
 inline std::uint8_t VelodyneDecoder::CorrectedIntensity(const LaserTable& L, std::uint16_t raw,

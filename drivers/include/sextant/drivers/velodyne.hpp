@@ -209,6 +209,8 @@ class VelodyneDecoder {
   bool Keep(float distance);
   void Place(const LaserTable& laser, float distance, float cos_az, float sin_az,
              VelodynePoint* p) const;
+  void PlaceNearRange(const LaserTable& laser, float distance, float cos_az, float sin_az,
+                      VelodynePoint* p) const;
   std::uint8_t CorrectedIntensity(const LaserTable& laser, std::uint16_t raw,
                                   std::uint8_t reflectivity) const;
 

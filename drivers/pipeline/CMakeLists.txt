@@ -7,3 +7,12 @@ target_sources(sextant_drivers PRIVATE
   lidar_stream.cpp
   lidar_stream_livox.cpp
   lidar_stream_velodyne.cpp)
+
+# Live pipeline (live_pipeline.hpp): receiving threads → merge → the decoders above → bounded queue.
+target_sources(sextant_drivers PRIVATE
+  live_decoder.cpp
+  live_event_queue.cpp
+  live_frame.cpp
+  live_imu_reader.cpp
+  live_merge.cpp
+  live_pipeline.cpp)

@@ -19,6 +19,7 @@
 #include "common/odometry_config_file.hpp"
 #include "common/point_writers.hpp"
 #include "common/progress.hpp"
+#include "run_live.hpp"
 #include "sextant/command.hpp"
 #include "sextant/drivers/capture_source.hpp"
 #include "sextant/odometry.hpp"
@@ -47,6 +48,8 @@ struct RunArgs {
   std::string time_source = "auto";
   double map_voxel = 0.1;
   bool quiet = false;
+  bool live = false;      // --live: sensors instead of a capture (run_live.cpp)
+  LiveRunArgs live_args;  // the options only a live run has
 };
 
 int Fail(const std::string& message, int code = kExitFailure) {
@@ -278,7 +281,15 @@ std::uint64_t PlainFileBytes(const std::string& path) {
   return ec || compressed ? 0 : static_cast<std::uint64_t>(size);  // .zst: no total known
 }
 
+RunCommonArgs Common(const RunArgs& a) {
+  return {a.config, a.sets, a.trajectory, a.imu_trajectory, a.map, a.png, a.health, a.threads,
+          a.lidar_only, a.model, a.calibration, a.lidar_stream, a.time_source, a.map_voxel, a.quiet};
+}
+
 int Run(const RunArgs& a, const GlobalOptions& g) {
+  if (a.live && !a.capture.empty()) return Fail("give a capture or --live, not both", kExitUsage);
+  if (a.live) return RunLive(Common(a), a.live_args, g);
+  if (a.capture.empty()) return Fail("a capture is required (or --live with sensor sources)", kExitUsage);
   if (a.lidar_only && !EngineHasOption("lidar_only")) {
     return Fail("--lidar-only: LiDAR-only mode is not supported yet (the engine has no "
                 "constant-velocity mode; issue #9)");
@@ -315,8 +326,9 @@ int Run(const RunArgs& a, const GlobalOptions& g) {
 }
 
 void AddOptions(CLI::App& app, RunArgs* a) {
-  app.add_option("capture", a->capture, "pcap, pcapng or .zst capture (a Sextant recording or raw sensor traffic)")
-      ->required();
+  app.add_option("capture", a->capture, "pcap, pcapng or .zst capture (a Sextant recording or raw sensor traffic)");
+  app.add_flag("--live", a->live, "Run on live sensors (--udp, --interface, --imu) instead of a capture");
+  AddLiveRunOptions(app, &a->live_args);
   app.add_option("--config", a->config, "Engine settings, YAML (FAST-LIO's key names; docs/run.md)");
   app.add_option("--set", a->sets, "KEY=VALUE engine setting; overrides --config (repeatable)");
   app.add_option("--trajectory", a->trajectory, "Write the pose at every scan end (TUM)");

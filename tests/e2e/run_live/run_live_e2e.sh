@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# `sextant run --live` on loopback, fed by `sextant replay --to` from a simulated recording.
+# usage: run_live_e2e.sh CASE SEXTANT WORK_DIR
+#  equal:   replay at 1x → live run (with --record) → Ctrl-C. Asserts: nothing dropped; the live
+#           trajectory equals, byte for byte, an offline run of what it recorded; the same number
+#           of scans as an offline run of the original capture, and poses within a bound of it
+#           (live packet times are kernel receive times, not the capture's: see docs/run.md);
+#           SIGINT wrote every output.
+#  silence: the LiDAR stops for 1.5 s while the IMU goes on: the run reports the loss and the
+#           return, stays up, and produces poses after the gap.
+set -u
+case_name=$1 sextant=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+fail() { echo "FAIL: $*"; for f in live.err; do [[ -f $f ]] && { echo "--- $f"; cat $f; }; done; exit 1; }
+lidar_port=$(( 42000 + ($$ % 4000) * 2 ))
+imu_port=$(( lidar_port + 1 ))
+# Engine settings given to every run: a live run has no metadata, so the offline runs must not
+# take theirs either (--set overrides the recording's extrinsic and noise).
+settings=(--model VLP-16 --set extrinsic_T=0,0,0 --set extrinsic_R=1,0,0,0,1,0,0,0,1
+          --set acc_cov=0.001024 --set gyr_cov=2.38e-5 --set b_acc_cov=3.6e-5 --set b_gyr_cov=1.6e-7)
+
+simulate() {  # seconds
+  "$sextant" sim -q --scene office --sensor vlp16 --motion handheld --duration "$1" --seed 3 --rate 400 \
+    --extrinsic 0,0,0,0,0,0 -o sim.pcap --ground-truth gt.tum >sim.out 2>&1 || fail "sim: $(cat sim.out)"
+}
+
+start_live() {  # extra args...
+  "$sextant" run --live --udp 127.0.0.1:$lidar_port --imu udp:127.0.0.1:$imu_port "${settings[@]}" \
+    --trajectory live.tum --health live.csv --map live.ply --png live.png "$@" >live.out 2>live.err &
+  live=$!
+  for _ in $(seq 100); do grep -q "receiving" live.err 2>/dev/null && return; sleep 0.1; done
+  fail "live run did not start"
+}
+
+stop_live() {
+  sleep 1  # the last packets are in flight / in the merge
+  kill -INT $live
+  wait $live || fail "live run exited $?"
+  cat live.err
+}
+
+replay() {  # args...: every stream to a port of the live run, or to the discard port
+  "$sextant" replay sim.pcap --to 127.0.0.1 --port-map 47801:9 "$@" >>replay.out 2>&1 || fail "replay: $(cat replay.out)"
+}
+
+field() { sed -n "s/.*$1 \([0-9][0-9]*\).*/\1/p" live.err | head -1; }
+
+case $case_name in
+equal)
+  simulate 6
+  start_live --record rec.pcap --imu-rate-poses --pose-format csv
+  replay --port-map 2368:$lidar_port --port-map 47800:$imu_port
+  stop_live
+  grep -q " 0 dropped (queue full)" live.err || fail "scans dropped"
+  grep -q "kernel drops 0," live.err || fail "kernel drops"
+  [[ -s live.tum && -s live.csv && -s live.ply && -s live.png ]] || fail "SIGINT did not leave every output"
+  poses=$(wc -l <live.tum)
+  [[ $(( $(wc -l <live.csv) - 1 )) -eq $poses ]] || fail "health rows $(wc -l <live.csv) for $poses poses"
+  [[ $(grep -c '^scan,' live.out) -eq $poses ]] || fail "pose stream has $(grep -c '^scan,' live.out) scan lines, trajectory $poses"
+  [[ $(grep -c '^imu,' live.out) -gt $(( poses * 10 )) ]] || fail "too few IMU-rate poses on stdout"
+  # What the engine saw live is what an offline run of the recording sees.
+  "$sextant" run -q rec.pcap "${settings[@]}" --trajectory rec.tum >rec.out 2>&1 || fail "offline on recording: $(cat rec.out)"
+  cmp -s live.tum rec.tum || fail "live and offline-on-recording trajectories differ ($poses vs $(wc -l <rec.tum) poses)"
+  # Against the original capture: same scans, poses within a bound.
+  "$sextant" run -q sim.pcap "${settings[@]}" --time-source capture --trajectory off.tum >off.out 2>&1 || fail "offline: $(cat off.out)"
+  live_scans=$(sed -n 's/.*scans: \([0-9]*\) assembled.*/\1/p' live.err)
+  off_scans=$(sed -n 's/.*scans: \([0-9]*\) decoded.*/\1/p' off.out)
+  [[ -n $live_scans && $live_scans -eq $off_scans ]] || fail "scans: live $live_scans, offline $off_scans"
+  [[ $(wc -l <off.tum) -eq $poses ]] || fail "poses: live $poses, offline $(wc -l <off.tum)"
+  paste -d' ' live.tum off.tum | awk -v bound=0.05 '
+    { d = sqrt(($2-$10)^2 + ($3-$11)^2 + ($4-$12)^2); if (d > max) max = d }
+    END { printf "largest live-offline position difference %.6f m over %d poses (bound %g)\n", max, NR, bound;
+          exit !(max < bound) }' || fail "live poses too far from offline"
+  echo "equal ok: $poses poses, $live_scans scans"
+  ;;
+silence)
+  simulate 7
+  start_live
+  replay --port-map 2368:9 --port-map 47800:$imu_port &
+  imu_replay=$!
+  replay --port-map 2368:$lidar_port --port-map 47800:9 --duration 3
+  sleep 1.5
+  replay --port-map 2368:$lidar_port --port-map 47800:9 --start 4.5
+  wait $imu_replay || fail "IMU replay"
+  stop_live
+  grep -q "LiDAR lost" live.err || fail "LiDAR loss not reported"
+  grep -q "LiDAR back" live.err || fail "LiDAR return not reported"
+  # One return, after a gap of about the 1.5 s pause (the end of the replay is a second loss).
+  [[ $(grep -c "LiDAR back after" live.err) -eq 1 ]] || fail "expected one LiDAR return"
+  gap=$(sed -n 's/.*LiDAR back after \([0-9.]*\) s.*/\1/p' live.err)
+  awk -v g="$gap" 'BEGIN { exit !(g > 1.0 && g < 4.0) }' || fail "LiDAR gap $gap s"
+  [[ $(field "lidar lost") -ge 1 ]] || fail "lidar lost count $(field 'lidar lost')"
+  # Poses after the gap: more than 1 s of scans after the return (the last 2.5 s of 7 s).
+  first=$(head -1 live.tum | cut -d' ' -f1) last=$(tail -1 live.tum | cut -d' ' -f1)
+  awk -v a="$first" -v b="$last" 'BEGIN { exit !(b - a > 5.0) }' || fail "no poses long after the gap ($first..$last)"
+  echo "silence ok: $(wc -l <live.tum) poses"
+  ;;
+*) fail "unknown case $case_name" ;;
+esac

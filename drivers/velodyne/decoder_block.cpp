@@ -43,6 +43,13 @@ bool DualRole(BlockRole role, const std::uint8_t* blk, const std::uint8_t* partn
   return true;
 }
 
+// Returns with a non-zero distance in a block (what dropping the block discards).
+std::uint64_t NonZeroReturns(const std::uint8_t* blk) {
+  std::uint64_t n = 0;
+  for (int j = 0; j < 32; ++j) n += U16(blk + 4 + 3 * j) != 0 ? 1U : 0U;
+  return n;
+}
+
 int BankOf(const velodyne_internal::ModelTraits& traits, int lasers, std::uint16_t flag) {
   if (!traits.bank_flags) return flag == 0xEEFF ? 0 : -1;
   const int bank = velodyne_internal::BankOfFlag(flag);
@@ -66,10 +73,12 @@ void VelodyneDecoder::DecodeBlock(const std::uint8_t* data, int b, bool dual, Ti
   const int bank = BankOf(traits, traits.lasers, U16(blk));
   if (bank < 0) {
     ++stats_.bad_flag_blocks;
+    stats_.bad_block_returns += NonZeroReturns(blk);
     return;
   }
   if (raw_az >= 36000) {  // 36000 itself is 360° = 0° (real HDL-32E data has it)
     ++stats_.bad_azimuth_blocks;
+    stats_.bad_block_returns += NonZeroReturns(blk);
     return;
   }
   const bool veloview = options_.veloview_compatible;

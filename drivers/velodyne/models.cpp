@@ -124,7 +124,8 @@ Result<VelodynePacketInfo> ParseVelodynePacketInfo(const std::uint8_t* data, std
 }
 
 std::uint64_t VelodyneDecodeStats::DiscardedReturns() const {
-  return zero_distance + below_min_range + above_max_range + decimated + uncalibrated_lasers;
+  return zero_distance + below_min_range + above_max_range + decimated + uncalibrated_lasers +
+         bad_block_returns;
 }
 
 }  // namespace sextant::drivers

@@ -58,6 +58,24 @@ TEST(VelodyneEdgeCases, Azimuth36000IsZeroDegrees) {
   EXPECT_EQ(d->stats().bad_azimuth_blocks, 1U);
 }
 
+TEST(VelodyneEdgeCases, ReturnsInBadBlocksAreCounted) {
+  VelodynePacketBuilder b;
+  b.Product(0x22).Azimuths(0, 40).AllReturns(1000, 1).Flag(3, 0x1234).Azimuth(7, 40000);
+  b.Return(3, 5, 0, 0);  // one empty channel in the bad-flag block: not a discarded return
+  VelodyneDecoderOptions o;
+  o.model = VelodyneModel::kVlp16;
+  Result<VelodyneDecoder> d = VelodyneDecoder::Create(o);
+  ASSERT_TRUE(d.has_value());
+  std::vector<VelodynePoint> pts;
+  d->Decode(b.bytes().data(), b.bytes().size(), 0, &pts);
+  const VelodyneDecodeStats& s = d->stats();
+  EXPECT_EQ(s.bad_flag_blocks, 1U);
+  EXPECT_EQ(s.bad_azimuth_blocks, 1U);
+  EXPECT_EQ(s.bad_block_returns, 63U);
+  EXPECT_EQ(pts.size(), 320U);
+  EXPECT_EQ(s.points + s.DiscardedReturns(), 383U);  // every non-empty slot accounted for
+}
+
 VelodynePacketInfo Info(std::uint32_t time_us, bool pairs, bool all_equal) {
   VelodynePacketInfo info;
   info.device_time_us = time_us;

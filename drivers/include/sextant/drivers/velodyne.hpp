@@ -100,6 +100,7 @@ struct VelodyneDecodeStats {
   std::uint64_t unknown_model = 0;       ///< packets dropped: model unknown and not detectable
   std::uint64_t bad_flag_blocks = 0;     ///< blocks whose flag is not a bank flag (dropped)
   std::uint64_t bad_azimuth_blocks = 0;  ///< blocks with azimuth > 36000 (dropped; 36000 = 0°)
+  std::uint64_t bad_block_returns = 0;   ///< non-zero returns inside bad-flag/azimuth blocks
   std::uint64_t zero_distance = 0;       ///< returns with distance 0 (no return)
   std::uint64_t below_min_range = 0;     ///< returns closer than min_range_m
   std::uint64_t above_max_range = 0;     ///< returns farther than max_range_m
@@ -111,7 +112,8 @@ struct VelodyneDecodeStats {
   std::uint64_t waiting_for_calibration = 0;  ///< HDL-64E packets before the status stream
                                               ///< delivered a calibration (no file given)
 
-  /// Sum of all returns dropped for any reason (zero distance, range, decimation, flags, ...).
+  /// Sum of all returns dropped for any reason (zero distance, range, decimation, returns in
+  /// bad blocks, uncalibrated lasers); points + this = the returns of the decoded blocks.
   std::uint64_t DiscardedReturns() const;
 };
 

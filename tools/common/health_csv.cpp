@@ -1,15 +1,34 @@
 #include "common/health_csv.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <utility>
 
 namespace sextant::tools {
+namespace {
+
+// Resident set size of this process in MB (10⁶ bytes) from /proc/self/statm; 0 where that file
+// does not exist. A report of memory flatness over long runs, not data.
+double ResidentMegabytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (f == nullptr) return 0.0;
+  unsigned long long total = 0;
+  unsigned long long resident = 0;
+  const int n = std::fscanf(f, "%llu %llu", &total, &resident);
+  std::fclose(f);
+  if (n != 2) return 0.0;
+  const long page = sysconf(_SC_PAGESIZE);
+  return static_cast<double>(resident) * static_cast<double>(page > 0 ? page : 4096) / 1e6;
+}
+
+}  // namespace
 
 const char* HealthCsvWriter::Header() {
   return "sequence,t,points_in,points_blind,points_used,deskewed,matches,iterations,converged,"
          "first_scan,eig0,eig1,eig2,eig3,eig4,eig5,map_points,x,y,z,qx,qy,qz,qw,vx,vy,vz,"
          "bgx,bgy,bgz,bax,bay,baz,gx,gy,gz,ext_qx,ext_qy,ext_qz,ext_qw,ext_x,ext_y,ext_z,"
-         "sigma_rot_x,sigma_rot_y,sigma_rot_z,sigma_x,sigma_y,sigma_z,engine_ms";
+         "sigma_rot_x,sigma_rot_y,sigma_rot_z,sigma_x,sigma_y,sigma_z,engine_ms,rss_mb";
 }
 
 Result<HealthCsvWriter> HealthCsvWriter::Open(const std::string& path) {
@@ -37,7 +56,7 @@ void HealthCsvWriter::Write(const ScanResult& r, double engine_ms) {
       file_,
       "%u,%.9f,%u,%u,%u,%zu,%u,%d,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%llu,"
       "%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f,%.6f,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-      "%.9g,%.9g,%.9g,%.12f,%.12f,%.12f,%.12f,%.9f,%.9f,%.9f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f\n",
+      "%.9g,%.9g,%.9g,%.12f,%.12f,%.12f,%.12f,%.9f,%.9f,%.9f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f,%.1f\n",
       r.sequence, NsToSeconds(s.pose.t), r.points_in, r.points_blind, r.points_used, r.deskewed.size(),
       r.matches, r.iterations, r.converged ? 1 : 0, r.first_scan ? 1 : 0, e[0], e[1], e[2], e[3], e[4],
       e[5], static_cast<unsigned long long>(r.map_points), s.pose.position.x, s.pose.position.y,
@@ -46,7 +65,7 @@ void HealthCsvWriter::Write(const ScanResult& r, double engine_ms) {
       s.accel_bias.x, s.accel_bias.y, s.accel_bias.z, s.gravity.x, s.gravity.y, s.gravity.z,
       s.extrinsic_rotation.x, s.extrinsic_rotation.y, s.extrinsic_rotation.z, s.extrinsic_rotation.w,
       s.extrinsic_translation.x, s.extrinsic_translation.y, s.extrinsic_translation.z, sigma(0),
-      sigma(1), sigma(2), sigma(3), sigma(4), sigma(5), engine_ms);
+      sigma(1), sigma(2), sigma(3), sigma(4), sigma(5), engine_ms, ResidentMegabytes());
   if (n < 0) failed_ = true;
 }
 

@@ -1,6 +1,7 @@
 // The per-scan health table `sextant run --health` writes: one row per ScanResult with every
 // field (the deskewed cloud as its size, the state as its values and the covariance as the
-// standard deviations of its diagonal), plus the engine time spent on the scan.
+// standard deviations of its diagonal), plus the engine time spent on the scan and the process's
+// resident memory when the row was written (rss_mb: flatness over long runs).
 #pragma once
 
 #include <cstdio>

@@ -254,8 +254,9 @@ void PrintSummary(const LiveState& s, const LivePipeline& p, double wall_s) {
                static_cast<unsigned long long>(ps.scans), static_cast<unsigned long long>(s.scans_in),
                static_cast<unsigned long long>(ps.scans_dropped), static_cast<unsigned long long>(c.scans),
                static_cast<unsigned long long>(c.scans_before_init), s.trajectory.size());
-  std::fprintf(stderr, "  imu samples: %llu to the engine (never dropped), %llu waits for queue room\n",
-               static_cast<unsigned long long>(s.imu_in), static_cast<unsigned long long>(ps.imu_waits));
+  std::fprintf(stderr, "  imu samples: %llu decoded, %llu to the engine (never dropped), %llu waits for queue room\n",
+               static_cast<unsigned long long>(ps.imu_samples), static_cast<unsigned long long>(s.imu_in),
+               static_cast<unsigned long long>(ps.imu_waits));
   std::fprintf(stderr, "  scan latency ms: median %.3f, p99 %.3f (%zu scans)\n", Quantile(s.scan_latency_ms, 0.5),
                Quantile(s.scan_latency_ms, 0.99), s.scan_latency_ms.size());
   if (s.imu_rate_poses) {

@@ -4,7 +4,7 @@ if(NOT SEXTANT_BUILD_TOOLS)
   return()
 endif()
 set(_script ${CMAKE_CURRENT_SOURCE_DIR}/run_live_e2e.sh)
-foreach(case IN ITEMS equal silence)
+foreach(case IN ITEMS equal silence drops)
   add_test(NAME e2e.run_live.${case}
            COMMAND bash ${_script} ${case} $<TARGET_FILE:sextant_cli> ${CMAKE_CURRENT_BINARY_DIR}/work_${case})
   set_tests_properties(e2e.run_live.${case} PROPERTIES LABELS "e2e;cli" TIMEOUT 180 SKIP_RETURN_CODE 77

@@ -48,7 +48,9 @@ field() { sed -n "s/.*$1 \([0-9][0-9]*\).*/\1/p" live.err | head -1; }
 case $case_name in
 equal)
   simulate 6
-  start_live --record rec.pcap --imu-rate-poses --pose-format csv
+  # A queue that never fills: equality must hold however slow the engine is (sanitizer builds);
+  # the drop policy itself is checked by case "drops" and the unit tests.
+  start_live --record rec.pcap --imu-rate-poses --pose-format csv --max-queued-scans 1000
   replay --port-map 2368:$lidar_port --port-map 47800:$imu_port
   stop_live
   grep -q " 0 dropped (queue full)" live.err || fail "scans dropped"
@@ -75,7 +77,7 @@ equal)
   ;;
 silence)
   simulate 7
-  start_live
+  start_live --pose-format jsonl
   replay --port-map 2368:9 --port-map 47800:$imu_port &
   imu_replay=$!
   replay --port-map 2368:$lidar_port --port-map 47800:9 --duration 3
@@ -93,7 +95,33 @@ silence)
   # Poses after the gap: more than 1 s of scans after the return (the last 2.5 s of 7 s).
   first=$(head -1 live.tum | cut -d' ' -f1) last=$(tail -1 live.tum | cut -d' ' -f1)
   awk -v a="$first" -v b="$last" 'BEGIN { exit !(b - a > 5.0) }' || fail "no poses long after the gap ($first..$last)"
+  [[ $(grep -c '^{"kind":"scan","t":[0-9.]*,"x":[-0-9.]*,"y":[-0-9.]*,"z":[-0-9.]*,"qx":[-0-9.]*,"qy":[-0-9.]*,"qz":[-0-9.]*,"qw":[-0-9.]*}$' live.out) -eq $(wc -l <live.tum) ]] ||
+    fail "JSON pose lines do not match the trajectory"
   echo "silence ok: $(wc -l <live.tum) poses"
+  ;;
+drops)
+  # 4 s replayed in a fraction of a second into a one-scan queue: every scan is accounted for
+  # (delivered or counted as dropped) and no IMU sample is lost on the way. The receive times are
+  # compressed, so the static initializer sees motion and the run may end without a pose (exit
+  # 1); whether scans are dropped depends on the machine's speed (the unit tests check the drop
+  # rule itself).
+  simulate 4
+  start_live --max-queued-scans 1 --pose-format jsonl
+  replay --port-map 2368:$lidar_port --port-map 47800:$imu_port --rate max
+  sleep 1
+  kill -INT $live
+  wait $live
+  rc=$?
+  cat live.err
+  [[ $rc -le 1 ]] || fail "live run exited $rc"
+  read -r assembled to_engine dropped < <(sed -n 's/.*scans: \([0-9]*\) assembled, \([0-9]*\) to the engine, \([0-9]*\) dropped.*/\1 \2 \3/p' live.err)
+  [[ -n $assembled && $assembled -gt 0 ]] || fail "no scans"
+  [[ $(( to_engine + dropped )) -eq $assembled ]] || fail "scans: $assembled assembled != $to_engine + $dropped dropped"
+  read -r imu_decoded imu_to_engine < <(sed -n 's/.*imu samples: \([0-9]*\) decoded, \([0-9]*\) to the engine.*/\1 \2/p' live.err)
+  [[ -n $imu_decoded && $imu_decoded -eq $imu_to_engine ]] || fail "IMU samples lost in the queue"
+  kernel=$(sed -n 's/.*kernel drops \([0-9]*\),.*/\1/p' live.err)
+  [[ $kernel -gt 0 || $imu_decoded -eq 1600 ]] || fail "$imu_decoded IMU samples of 1600 without kernel drops"
+  echo "drops ok: $assembled scans, $dropped dropped, kernel drops $kernel"
   ;;
 *) fail "unknown case $case_name" ;;
 esac

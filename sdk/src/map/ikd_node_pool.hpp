@@ -26,21 +26,34 @@ struct IkdNode {
   std::uint32_t id_lo = 0;           ///< low 32 bits of the point id
   std::uint16_t id_hi = 0;           ///< bits 32..47 of the point id
   std::uint8_t axis = 0;             ///< split axis 0..2
-  std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted | kNodePacked
+  std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted | pack << kPackShift
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
     id_lo = static_cast<std::uint32_t>(v);
     id_hi = static_cast<std::uint16_t>(v >> 32U);
   }
+  /// Size of this node's block (see kPackShift); 0: not the root of a block.
+  std::uint32_t pack() const;
+  void set_pack(std::uint32_t v);
 };
 static_assert(sizeof(IkdNode) == 60, "60 bytes per node keeps the map under 64 B per point");
 
 inline constexpr std::uint8_t kNodeDeleted = 1U;      // this node's point is deleted
 inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole sub-tree is deleted
-// The sub-tree occupies exactly the indices [n, n + size) in pre-order (built that way and not
-// reshaped since), so a search may scan it as an array instead of walking it.
-inline constexpr std::uint8_t kNodePacked = 4U;
+// Blocks: a sub-tree built (or compacted) in pre-order on consecutive indices has its build-time
+// nodes at exactly [n, n + pack) for every node n inside it. Inserts hang new nodes off a block
+// (children outside the range: "escapes") without breaking it; splicing a rebuilt sub-tree in
+// clears the pack of every ancestor. A search may scan a block as an array. pack <= kPackMax.
+inline constexpr std::uint32_t kPackShift = 2;
+inline constexpr std::uint32_t kPackMax = 63;
+inline constexpr std::uint8_t kLabelMask = kNodeDeleted | kNodeTreeDeleted;
+
+inline std::uint32_t IkdNode::pack() const { return static_cast<std::uint32_t>(flags) >> kPackShift; }
+inline void IkdNode::set_pack(std::uint32_t v) {
+  const std::uint32_t bits = v <= kPackMax ? v : 0U;
+  flags = static_cast<std::uint8_t>((flags & kLabelMask) | (bits << kPackShift));
+}
 
 /// Chunked node allocator. Thread-safety: none (owned by one tree).
 class IkdNodePool {

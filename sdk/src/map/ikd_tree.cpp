@@ -52,7 +52,7 @@ IkdTree::~IkdTree() = default;
 
 void IkdTree::MarkTreeDeleted(std::uint32_t n) {
   IkdNode& node = pool_[n];
-  node.flags = static_cast<std::uint8_t>((node.flags & kNodePacked) | kNodeDeleted | kNodeTreeDeleted);
+  node.flags = static_cast<std::uint8_t>((node.flags & ~kLabelMask) | kNodeDeleted | kNodeTreeDeleted);
   node.invalid = node.size;
   node.range = EmptyBox();
 }
@@ -63,7 +63,7 @@ void IkdTree::PushDown(std::uint32_t n) {
   if ((node.flags & kNodeTreeDeleted) == 0) return;
   if (node.left != kNilNode) MarkTreeDeleted(node.left);
   if (node.right != kNilNode) MarkTreeDeleted(node.right);
-  node.flags = static_cast<std::uint8_t>((node.flags & kNodePacked) | kNodeDeleted);
+  node.flags = static_cast<std::uint8_t>((node.flags & ~kLabelMask) | kNodeDeleted);
 }
 
 void IkdTree::PushDownPath(const std::vector<std::uint32_t>& path) {
@@ -119,7 +119,7 @@ void IkdTree::NoteCandidate(std::uint32_t n) {
 // ---------------------------------------------------------------- building and rebuilding
 
 // Builds [a, b) of a balanced order into `first` .. `first` + (b - a) - 1 in pre-order: every
-// sub-tree is packed (see kNodePacked).
+// sub-tree is a block (see kPackShift).
 std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
                                      const std::vector<std::uint8_t>& axes, std::size_t a,
                                      std::size_t b, std::uint32_t first) {
@@ -133,7 +133,7 @@ std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
   node.p = e[mid].p;
   node.set_id(e[mid].id);
   node.axis = axes[mid];
-  node.flags = kNodePacked;
+  node.set_pack(static_cast<std::uint32_t>(b - a));
   node.left = l;
   node.right = r;
   Update(first);
@@ -174,7 +174,7 @@ void IkdTree::ReplaceSubtree(const std::vector<std::uint32_t>& path, std::uint32
   }
   for (std::size_t i = path.size(); i > 0; --i) {
     Update(path[i - 1]);
-    Unpack(path[i - 1]);
+    pool_[path[i - 1]].set_pack(0);
   }
 }
 
@@ -256,17 +256,17 @@ void IkdTree::MaybeRebalance() {
   }
 }
 
-// Pre-order into a fresh pool (consecutive indices): the copy is packed throughout.
+// Pre-order into a fresh pool (consecutive indices): every sub-tree of the copy is a block.
 std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
   if (n == kNilNode) return kNilNode;
   const IkdNode& src = pool_[n];
   const std::uint32_t i = to.Alloc();
   to[i] = src;
-  to[i].flags = static_cast<std::uint8_t>(src.flags | kNodePacked);
   const std::uint32_t l = CopyRec(src.left, to);
   const std::uint32_t r = CopyRec(src.right, to);
   to[i].left = l;
   to[i].right = r;
+  to[i].set_pack(src.size);
   return i;
 }
 
@@ -296,7 +296,7 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   leaf.p = e.p;
   leaf.set_id(e.id);
   leaf.axis = axis;
-  leaf.flags = kNodePacked;  // one node is trivially packed
+  leaf.set_pack(1);  // one node is trivially a block
   return i;
 }
 
@@ -319,7 +319,6 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
     path_.push_back(n);
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
-    node.flags = static_cast<std::uint8_t>(node.flags & ~kNodePacked);  // a node joins from outside
     ++node.size;
     ExpandByPoint(node.range, e.p);
     const bool left = Coord(e.p, node.axis) < Coord(node.p, node.axis);
@@ -493,7 +492,9 @@ void IkdTree::InsertDownsampled(const MapPoint* points, std::size_t count, float
     DownsampleCube(batch_[i].key, resolution, best);
     i = j;
   }
-  if (batch_.capacity() > 65536) std::vector<KeyedEntry>().swap(batch_);
+  // A scan-sized batch (48 B per point) must not stay resident between scans: one allocation per
+  // call is cheap next to the tree work.
+  if (batch_.capacity() > 4096) std::vector<KeyedEntry>().swap(batch_);
   MaybeCompact();
 }
 
@@ -529,7 +530,7 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
   for (;;) {
     const IkdNode& node = pool_[n];
-    if ((node.flags & kNodePacked) != 0 && node.size <= kScanMaxSize) {
+    if (node.pack() != 0 && node.pack() <= kScanMaxSize) {
       KnnScan(n, q, best);
       return;
     }
@@ -567,18 +568,25 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
   }
 }
 
-// A small packed sub-tree is an array in pre-order: offer every valid point in index order, no
-// box tests, no child links. A tree-deleted label covers its own [j, j + size): skip it whole
-// (the flags below it are stale by design).
+// A block is an array in pre-order: offer every valid point in index order, no box tests; only
+// escapes (nodes inserted after the build, linked from outside the range) are walked as a tree.
+// A tree-deleted label covers its whole sub-tree: skip its block and escapes (flags below it are
+// stale by design).
 void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
-  const std::uint32_t end = n + pool_[n].size;
+  const std::uint32_t end = n + pool_[n].pack();
   for (std::uint32_t i = n; i < end;) {
     const IkdNode& node = pool_[i];
+    const std::uint32_t pack = node.pack();
     if ((node.flags & kNodeTreeDeleted) != 0) {
-      i += node.size;
+      i += pack;
       continue;
     }
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+    for (const std::uint32_t c : {node.left, node.right}) {
+      if (c == kNilNode || (c > i && c < i + pack)) continue;
+      const IkdNode& child = pool_[c];
+      if (child.invalid != child.size && BoxDist2(child.range, q) <= best.Bound()) KnnRec(c, q, best);
+    }
     ++i;
   }
 }
@@ -680,7 +688,7 @@ std::size_t IkdTree::Height() const { return HeightRec(root_); }
 bool IkdTree::CheckRec(std::uint32_t n) const {
   if (n == kNilNode) return true;
   const IkdNode& node = pool_[n];
-  if ((node.flags & kNodePacked) != 0 && !CheckPacked(n)) return false;
+  if (node.pack() != 0 && !CheckPacked(n)) return false;
   if ((node.flags & kNodeTreeDeleted) != 0) {
     return node.invalid == node.size && (node.flags & kNodeDeleted) != 0;
   }
@@ -698,18 +706,22 @@ bool IkdTree::CheckRec(std::uint32_t n) const {
   return size == node.size && invalid == node.invalid && SameBox(range, node.range);
 }
 
-// A packed sub-tree's pre-order must be exactly n, n + 1, ..., n + size - 1.
+// A block's pre-order over its in-range children must be exactly n, n + 1, ..., n + pack - 1,
+// every node in it heading its own block.
 bool IkdTree::CheckPacked(std::uint32_t n) const {
   std::vector<std::uint32_t> stack{n};
   std::uint32_t expect = n;
+  const std::uint32_t end = n + pool_[n].pack();
   while (!stack.empty()) {
     const std::uint32_t i = stack.back();
     stack.pop_back();
-    if (i != expect++) return false;
-    if (pool_[i].right != kNilNode) stack.push_back(pool_[i].right);
-    if (pool_[i].left != kNilNode) stack.push_back(pool_[i].left);
+    const std::uint32_t pack = pool_[i].pack();
+    if (i != expect++ || pack == 0 || i + pack > end) return false;
+    for (const std::uint32_t c : {pool_[i].right, pool_[i].left}) {
+      if (c != kNilNode && c > i && c < i + pack) stack.push_back(c);
+    }
   }
-  return expect - n == pool_[n].size;
+  return expect == end;
 }
 
 bool IkdTree::CheckInvariants() const { return CheckRec(root_); }

@@ -67,8 +67,9 @@ class IkdTree final : public PointMap {
     bool inside_job = false;
   };
 
-  /// Packed sub-trees up to this size are scanned as arrays by Knn.
+  /// Blocks up to this size are scanned as arrays by Knn.
   static constexpr std::uint32_t kScanMaxSize = 48;
+  static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
 
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);
@@ -89,9 +90,7 @@ class IkdTree final : public PointMap {
                               std::size_t a, std::size_t b, std::uint32_t first);
   void KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const;
   bool CheckPacked(std::uint32_t n) const;
-  void Unpack(std::uint32_t n) {
-    pool_[n].flags = static_cast<std::uint8_t>(pool_[n].flags & ~kNodePacked);
-  }
+
   std::size_t HeightRec(std::uint32_t n) const;
   bool CheckRec(std::uint32_t n) const;
 

@@ -53,7 +53,7 @@ MapPoint UniformPoint(std::mt19937_64& rng) {
 void BM_IkdDemoWorkload(benchmark::State& state) {
   const int kind = static_cast<int>(state.range(0));
   double insert_ms = 0, delete_ms = 0, box_ms = 0, search_ms = 0, total_ms = 0;
-  std::size_t final_points = 0, bytes = 0, rounds_run = 0;
+  std::size_t final_points = 0, final_stored = 0, bytes = 0, rounds_run = 0;
   for (auto _ : state) {
     std::mt19937_64 rng(42);
     std::unique_ptr<PointMap> map = MakeMap(kind);
@@ -95,8 +95,11 @@ void BM_IkdDemoWorkload(benchmark::State& state) {
     total_ms += Ms(Clock::now() - start);
     map->Sync();
     final_points = map->ValidSize();
+    final_stored = map->StoredSize();
     bytes = map->MemoryUsage();
   }
+  state.counters["stored"] = static_cast<double>(final_stored);
+  state.counters["bytes_per_stored"] = static_cast<double>(bytes) / static_cast<double>(final_stored);
   const double r = static_cast<double>(rounds_run);
   state.counters["ms_per_round"] = total_ms / r;
   state.counters["insert200_ms"] = insert_ms / r;
@@ -209,7 +212,7 @@ void RunLio(benchmark::State& state, const ScanList& raw, int kind) {
   }
   const int kScans = 60;
   double ins = 0, srch = 0, del = 0;
-  std::size_t queries = 0, points = 0, bytes = 0, found = 0;
+  std::size_t queries = 0, points = 0, stored = 0, bytes = 0, found = 0;
   for (auto _ : state) {
     std::unique_ptr<PointMap> map = MakeMap(kind);
     std::vector<Neighbor> out;
@@ -237,8 +240,11 @@ void RunLio(benchmark::State& state, const ScanList& raw, int kind) {
     }
     map->Sync();
     points = map->ValidSize();
+    stored = map->StoredSize();
     bytes = map->MemoryUsage();
   }
+  state.counters["stored"] = static_cast<double>(stored);
+  state.counters["bytes_per_stored"] = static_cast<double>(bytes) / static_cast<double>(stored);
   const double n = static_cast<double>(state.iterations()) * kScans;
   state.counters["insert_us_per_scan"] = 1000.0 * ins / n;
   state.counters["knn_us_per_scan"] = 1000.0 * srch / n;

@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "map/brute_force_map.hpp"
 #include "map/ikd_tree.hpp"
 #include "map_test_support.hpp"
 
@@ -177,6 +178,48 @@ TEST(IkdTree, PointDeleteRemovesEveryExactDuplicate) {
   tree.Knn(p, 5, 1.0F, out);
   ASSERT_EQ(out.size(), 1U);
   EXPECT_EQ(out[0].id, 1U);
+}
+
+
+// Knn scans blocks (sub-trees built in pre-order) as arrays and walks only the nodes inserted
+// since ("escapes"). With rebuilds off the blocks of the first batch survive every later insert,
+// box delete (labels inside blocks) and point delete: answers must stay equal to brute force.
+TEST(IkdTree, BlockScansWithEscapesAndLabelsMatchBruteForce) {
+  for (RebuildMode mode : {RebuildMode::kNone, RebuildMode::kInline}) {
+    IkdTree tree(Mode(mode));
+    BruteForceMap brute;
+    Rng rng(31);
+    const auto base = testing::StructuredCloud(rng, 3000, 4.0F);
+    tree.Insert(base.data(), base.size());
+    brute.Insert(base.data(), base.size());
+    std::vector<Neighbor> got;
+    std::vector<Neighbor> want;
+    for (int step = 0; step < 300; ++step) {
+      const auto more = testing::UniformCloud(rng, 1, 4.0F);  // one at a time: escapes
+      tree.Insert(more.data(), more.size());
+      brute.Insert(more.data(), more.size());
+      if (step % 25 == 0) {
+        const Box box = testing::RandomBox(rng, 4.0F, 0.6F);
+        ASSERT_EQ(tree.DeleteBox(box), brute.DeleteBox(box));
+      }
+      if (step % 7 == 0) {
+        const MapPoint victim = base[rng() % base.size()];
+        ASSERT_EQ(tree.DeletePoints(&victim, 1), brute.DeletePoints(&victim, 1));
+      }
+      for (int i = 0; i < 4; ++i) {
+        const MapPoint q = testing::UniformPoint(rng, 4.0F);
+        const std::size_t k = 1 + rng() % 8;
+        tree.Knn(q, k, 1.5F, got);
+        brute.Knn(q, k, 1.5F, want);
+        ASSERT_TRUE(testing::SameNeighbors(got, want))
+            << "mode " << static_cast<int>(mode) << " step " << step;
+      }
+      if (step % 50 == 0) {
+        ASSERT_TRUE(tree.CheckInvariants()) << "step " << step;
+      }
+    }
+    EXPECT_TRUE(tree.CheckInvariants());
+  }
 }
 
 }  // namespace

@@ -68,8 +68,12 @@ equal)
   live_scans=$(sed -n 's/.*scans: \([0-9]*\) assembled.*/\1/p' live.err)
   off_scans=$(sed -n 's/.*scans: \([0-9]*\) decoded.*/\1/p' off.out)
   [[ -n $live_scans && $live_scans -eq $off_scans ]] || fail "scans: live $live_scans, offline $off_scans"
-  [[ $(wc -l <off.tum) -eq $poses ]] || fail "poses: live $poses, offline $(wc -l <off.tum)"
-  paste -d' ' live.tum off.tum | awk -v bound=0.05 '
+  # Receive-time jitter can move the static initialization across one scan boundary: allow one
+  # pose more or less at the start, and compare the poses of the same scans (aligned at the end).
+  off_poses=$(wc -l <off.tum)
+  (( poses - off_poses <= 1 && off_poses - poses <= 1 )) || fail "poses: live $poses, offline $off_poses"
+  n=$(( poses < off_poses ? poses : off_poses ))
+  paste -d' ' <(tail -n $n live.tum) <(tail -n $n off.tum) | awk -v bound=0.05 '
     { d = sqrt(($2-$10)^2 + ($3-$11)^2 + ($4-$12)^2); if (d > max) max = d }
     END { printf "largest live-offline position difference %.6f m over %d poses (bound %g)\n", max, NR, bound;
           exit !(max < bound) }' || fail "live poses too far from offline"

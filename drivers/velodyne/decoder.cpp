@@ -82,18 +82,18 @@ Status VelodyneDecoder::SetModel(VelodyneModel model) {
 namespace {
 
 // The HDL-64E extras of one laser: near-range correction and intensity data, when present.
-template <typename Table>
-void SetHdl64Corrections(const VelodyneLaserCalibration& c, Table* t) {
+template <typename Table, typename Extras>
+void SetHdl64Corrections(const VelodyneLaserCalibration& c, Table* t, Extras* x) {
   // A laser without x/y values has no two-point calibration (the formula would then pull the
   // near range towards 0 correction): keep the far correction alone for it.
   t->near_range = c.dist_correction_x_m != 0.0 || c.dist_correction_y_m != 0.0;
-  t->dist_corr_x = static_cast<float>(c.dist_correction_x_m);
-  t->dist_corr_y = static_cast<float>(c.dist_correction_y_m);
+  x->dist_corr_x = static_cast<float>(c.dist_correction_x_m);
+  x->dist_corr_y = static_cast<float>(c.dist_correction_y_m);
   const double f = 1.0 - c.focal_distance_m / 131.0;  // the manual: cm / 13100
-  t->focal_offset = static_cast<float>(256.0 * f * f);
-  t->focal_slope = static_cast<float>(c.focal_slope);
-  t->min_intensity = static_cast<float>(c.min_intensity);
-  t->max_intensity = static_cast<float>(c.max_intensity);
+  x->focal_offset = static_cast<float>(256.0 * f * f);
+  x->focal_slope = static_cast<float>(c.focal_slope);
+  x->min_intensity = static_cast<float>(c.min_intensity);
+  x->max_intensity = static_cast<float>(c.max_intensity);
   // Intensity data present (and a usable range: VeloView divides by max − min).
   t->intensity = c.min_intensity < c.max_intensity &&
                  (c.focal_slope != 0.0 || c.min_intensity != 0 || c.max_intensity != 255);
@@ -109,6 +109,8 @@ Status VelodyneDecoder::SetCalibration(const VelodyneCalibration& cal) {
                       " lasers, " + VelodyneModelName(model_) + " needs " + std::to_string(n));
   }
   lasers_.assign(n, LaserTable{});
+  hdl64_.assign(model_ == VelodyneModel::kHdl64eS2 || model_ == VelodyneModel::kHdl64eS3 ? n : 0,
+                Hdl64Extras{});
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -126,7 +128,7 @@ Status VelodyneDecoder::SetCalibration(const VelodyneCalibration& cal) {
     t.vert_offset = static_cast<float>(c.vert_offset_m);
     t.horiz_offset = static_cast<float>(c.horiz_offset_m);
     t.calibrated = true;
-    if (is64) SetHdl64Corrections(c, &t);
+    if (is64) SetHdl64Corrections(c, &t, &hdl64_[i]);
   }
   for (std::size_t rank = 0; rank < n; ++rank) lasers_[order[rank]].ring = static_cast<std::uint16_t>(rank);
   return Status::Ok();

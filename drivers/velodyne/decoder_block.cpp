@@ -129,14 +129,14 @@ void VelodyneDecoder::DecodeBlock(const std::uint8_t* data, int b, bool dual, Ti
     float cs = 1.0F, sn = 0.0F;
     trig.At(velodyne_internal::WrapUnits(a - L.rot_units), &cs, &sn);
     VelodynePoint p;
-    Place(L, d, cs, sn, &p);
+    Place(L, static_cast<std::size_t>(laser), d, cs, sn, &p);
     p.distance_m = d;
     p.azimuth_deg = a * 0.01F;
     p.time = base + offset;
     p.laser = static_cast<std::uint16_t>(laser);
     p.ring = L.ring;
     p.block_azimuth = raw_az;
-    p.intensity = L.intensity ? CorrectedIntensity(L, raw, c[2]) : c[2];
+    p.intensity = L.intensity ? CorrectedIntensity(hdl64_[static_cast<std::size_t>(laser)], raw, c[2]) : c[2];
     p.return_index = index;
     p.flags = flags;
     out->push_back(p);

@@ -27,12 +27,12 @@ inline float NearCorrection(float far_corr, float near_corr, float along, float 
 
 }  // namespace velodyne_internal
 
-inline void VelodyneDecoder::Place(const LaserTable& L, float d, float cs, float sn,
-                                   VelodynePoint* p) const {
+inline void VelodyneDecoder::Place(const LaserTable& L, std::size_t id, float d, float cs,
+                                   float sn, VelodynePoint* p) const {
   // ROS frame: forward x = xy·cos α + h·sin α, left y = −(xy·sin α − h·cos α); the Velodyne
   // manuals' frame is Y-forward with X = xy·sin α − h·cos α (= −y), Y = x.
   if (L.near_range && options_.hdl64_near_range_correction) {
-    PlaceNearRange(L, d, cs, sn, p);
+    PlaceNearRange(L, hdl64_[id], d, cs, sn, p);
   } else {
     const float xy = d * L.cos_vert - L.vert_offset * L.sin_vert;
     p->x = xy * cs + L.horiz_offset * sn;
@@ -46,15 +46,15 @@ inline void VelodyneDecoder::Place(const LaserTable& L, float d, float cs, float
   }
 }
 
-inline void VelodyneDecoder::PlaceNearRange(const LaserTable& L, float d, float cs, float sn,
-                                            VelodynePoint* p) const {
+inline void VelodyneDecoder::PlaceNearRange(const LaserTable& L, const Hdl64Extras& x, float d,
+                                            float cs, float sn, VelodynePoint* p) const {
   // Each axis' distance is corrected at that axis' |coordinate| of the far-corrected return.
   const float xy = d * L.cos_vert - L.vert_offset * L.sin_vert;
   const float lateral = std::fabs(xy * sn - L.horiz_offset * cs);
   const float forward = std::fabs(xy * cs + L.horiz_offset * sn);
-  const float dx = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_x, lateral,
+  const float dx = d + velodyne_internal::NearCorrection(L.dist_corr, x.dist_corr_x, lateral,
                                                          velodyne_internal::kNearX);
-  const float dy = d + velodyne_internal::NearCorrection(L.dist_corr, L.dist_corr_y, forward,
+  const float dy = d + velodyne_internal::NearCorrection(L.dist_corr, x.dist_corr_y, forward,
                                                          velodyne_internal::kNearY);
   const float xy_x = dx * L.cos_vert - L.vert_offset * L.sin_vert;  // for the lateral axis
   const float xy_y = dy * L.cos_vert - L.vert_offset * L.sin_vert;  // for the forward axis
@@ -64,16 +64,16 @@ inline void VelodyneDecoder::PlaceNearRange(const LaserTable& L, float d, float 
   p->z = dy * L.sin_vert + L.vert_offset * L.cos_vert;
 }
 
-inline std::uint8_t VelodyneDecoder::CorrectedIntensity(const LaserTable& L, std::uint16_t raw,
-                                                 std::uint8_t reflectivity) const {
+inline std::uint8_t VelodyneDecoder::CorrectedIntensity(const Hdl64Extras& x, std::uint16_t raw,
+                                                        std::uint8_t reflectivity) const {
   const VelodyneIntensityCorrection mode = options_.hdl64_intensity;
   if (mode == VelodyneIntensityCorrection::kNone) return reflectivity;
   const float r = 1.0F - static_cast<float>(raw) / 65535.0F;
-  const float focal_term = L.focal_slope * std::fabs(L.focal_offset - 256.0F * r * r);
+  const float focal_term = x.focal_slope * std::fabs(x.focal_offset - 256.0F * r * r);
   float value = static_cast<float>(reflectivity);
-  float lo = L.min_intensity, hi = L.max_intensity;
+  float lo = x.min_intensity, hi = x.max_intensity;
   if (mode == VelodyneIntensityCorrection::kVeloView) {
-    value = std::max(0.0F, (value - L.min_intensity) / (L.max_intensity - L.min_intensity) * 255.0F);
+    value = std::max(0.0F, (value - x.min_intensity) / (x.max_intensity - x.min_intensity) * 255.0F);
     lo = 1.0F;
     hi = 255.0F;
   }

@@ -190,6 +190,9 @@ class VelodyneDecoder {
     bool calibrated = false;    ///< present in the calibration
     bool near_range = false;    ///< HDL-64E two-point near-range correction applies
     bool intensity = false;     ///< HDL-64E intensity correction applies
+  };
+  /// HDL-64E per-laser extras, apart from LaserTable so that the hot table stays 32 bytes.
+  struct Hdl64Extras {
     float dist_corr_x = 0.0F;   ///< metres, near-range correction at 2.4 m (lateral)
     float dist_corr_y = 0.0F;   ///< metres, near-range correction at 1.93 m (forward)
     float focal_offset = 0.0F;  ///< 256·(1 − focal distance / 131 m)²
@@ -209,11 +212,11 @@ class VelodyneDecoder {
   void DecodeBlock(const std::uint8_t* data, int block, bool dual, TimeNs base,
                    const PacketAzimuths& az, std::vector<VelodynePoint>* out);
   bool Keep(float distance);
-  void Place(const LaserTable& laser, float distance, float cos_az, float sin_az,
+  void Place(const LaserTable& laser, std::size_t id, float distance, float cos_az, float sin_az,
              VelodynePoint* p) const;
-  void PlaceNearRange(const LaserTable& laser, float distance, float cos_az, float sin_az,
-                      VelodynePoint* p) const;
-  std::uint8_t CorrectedIntensity(const LaserTable& laser, std::uint16_t raw,
+  void PlaceNearRange(const LaserTable& laser, const Hdl64Extras& extras, float distance,
+                      float cos_az, float sin_az, VelodynePoint* p) const;
+  std::uint8_t CorrectedIntensity(const Hdl64Extras& extras, std::uint16_t raw,
                                   std::uint8_t reflectivity) const;
 
   VelodyneDecoderOptions options_;
@@ -223,6 +226,7 @@ class VelodyneDecoder {
   std::vector<std::uint8_t> held_;  ///< packet held while the model is undecided
   TimeNs held_time_ = 0;
   std::vector<LaserTable> lasers_;
+  std::vector<Hdl64Extras> hdl64_;  ///< per laser for HDL-64E, empty otherwise
   struct Layouts;  ///< single and dual packet layouts of the model (internal)
   std::shared_ptr<const Layouts> layouts_;
   float distance_unit_m_ = 0.002F;

@@ -60,7 +60,7 @@ TEST(LivePipelineLoopback, ImuRecordsSilenceAndRecording) {
   u.imu_records = true;
   u.receive_buffer_bytes = 1 << 20;
   o.udp.push_back(u);
-  o.imu_timeout_ns = 150 * kNanosecondsPerMillisecond;
+  o.imu_timeout_ns = 250 * kNanosecondsPerMillisecond;  // well above a loaded sender's stalls
   o.record_path = rec;
   o.logger = Logger::Silent();
   Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(o);
@@ -73,7 +73,7 @@ TEST(LivePipelineLoopback, ImuRecordsSilenceAndRecording) {
   Received r;
   SendSamples(sender->get(), port, 0, 20);
   PopSamples(p->get(), 20, &r);
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));  // silence beyond imu_timeout
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));  // silence beyond imu_timeout
   SendSamples(sender->get(), port, 20, 20);
   PopSamples(p->get(), 40, &r);
   (*p)->Stop();
@@ -89,7 +89,7 @@ TEST(LivePipelineLoopback, ImuRecordsSilenceAndRecording) {
       EXPECT_GE(r.imu[i].t, r.imu[i - 1].t);
     }
   }
-  EXPECT_GT(r.imu[20].t - r.imu[19].t, 300 * kNanosecondsPerMillisecond) << "kernel receive times";
+  EXPECT_GT(r.imu[20].t - r.imu[19].t, 600 * kNanosecondsPerMillisecond) << "kernel receive times";
   EXPECT_EQ(r.notices, (std::vector<LiveEvent::Kind>{LiveEvent::Kind::kImuLost, LiveEvent::Kind::kImuBack}));
   const LivePipelineStats stats = (*p)->stats();
   EXPECT_EQ(stats.imu_losses, 1u);

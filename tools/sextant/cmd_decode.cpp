@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/point_writers.hpp"
@@ -93,25 +94,35 @@ bool WriteScans(const DecodeArgs& a, std::vector<drivers::VelodyneScan>* scans) 
   return true;
 }
 
+// Every counter of VelodyneDecodeStats, so that nothing the decoder discarded goes unreported.
 void Report(const drivers::VelodyneDecoder& d, std::uint64_t scans, std::uint64_t other) {
   const drivers::VelodyneDecodeStats& s = d.stats();
+  const std::pair<const char*, std::uint64_t> dropped[] = {
+      {"zero distance", s.zero_distance},
+      {"below min range", s.below_min_range},
+      {"above max range", s.above_max_range},
+      {"decimated", s.decimated},
+      {"short packets", s.short_packets},
+      {"bad-flag blocks", s.bad_flag_blocks},
+      {"bad-azimuth blocks", s.bad_azimuth_blocks},
+      {"returns in bad blocks", s.bad_block_returns},
+      {"unknown-model packets", s.unknown_model},
+      {"packets waiting for the HDL-64E calibration stream", s.waiting_for_calibration},
+      {"uncalibrated", s.uncalibrated_lasers},
+  };
+  std::string line;
+  for (const auto& [name, count] : dropped) {
+    line += (line.empty() ? "" : ", ") + std::to_string(count) + " " + name;
+  }
   std::fprintf(stderr,
-               "sextant decode: model %s, %llu packets, %llu points in %llu scans; dropped: "
-               "%llu zero distance, %llu below min range, %llu above max range, %llu decimated, "
-               "%llu short packets, %llu bad-flag blocks, %llu bad-azimuth blocks, %llu unknown-model "
-               "packets, %llu uncalibrated; %llu identical dual pairs merged; %llu other datagrams\n",
+               "sextant decode: model %s, %llu packets, %llu points in %llu scans; dropped: %s; "
+               "%llu identical dual pairs merged, %llu empty VLS-128 dual blocks, %llu device times "
+               ">= 1 h (capture time used), %llu long packets (tail ignored); %llu other datagrams\n",
                drivers::VelodyneModelName(d.model()), static_cast<unsigned long long>(s.packets),
-               static_cast<unsigned long long>(s.points), static_cast<unsigned long long>(scans),
-               static_cast<unsigned long long>(s.zero_distance),
-               static_cast<unsigned long long>(s.below_min_range),
-               static_cast<unsigned long long>(s.above_max_range),
-               static_cast<unsigned long long>(s.decimated),
-               static_cast<unsigned long long>(s.short_packets),
-               static_cast<unsigned long long>(s.bad_flag_blocks),
-               static_cast<unsigned long long>(s.bad_azimuth_blocks),
-               static_cast<unsigned long long>(s.unknown_model + s.waiting_for_calibration),
-               static_cast<unsigned long long>(s.uncalibrated_lasers),
+               static_cast<unsigned long long>(s.points), static_cast<unsigned long long>(scans), line.c_str(),
                static_cast<unsigned long long>(s.dual_identical),
+               static_cast<unsigned long long>(s.empty_dual_blocks),
+               static_cast<unsigned long long>(s.bad_timestamp), static_cast<unsigned long long>(s.long_packets),
                static_cast<unsigned long long>(other));
 }
 

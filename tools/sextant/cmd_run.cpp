@@ -337,7 +337,7 @@ void AddOptions(CLI::App& app, RunArgs* a) {
   app.add_option("--png", a->png, "Write a top view of the map coloured by height with the trajectory");
   app.add_option("--health", a->health, "Write one CSV row per scan with every ScanResult field");
   app.add_option("--threads", a->threads, "Matching threads (results do not depend on it)")->check(CLI::Range(1, 256));
-  app.add_flag("--lidar-only", a->lidar_only, "Ignore the IMU (not supported yet by the engine)");
+  app.add_flag("--lidar-only", a->lidar_only, "Ignore the IMU: a constant-velocity prior instead (the engine key lidar_only)");
   app.add_option("--model", a->model, "LiDAR model (default: the metadata's, else detected)");
   app.add_option("--calibration", a->calibration, "Velodyne calibration (VeloView XML or nebula YAML)");
   app.add_option("--lidar-stream", a->lidar_stream, "LiDAR stream ADDRESS:PORT (default: the first)");

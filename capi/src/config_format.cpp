@@ -6,6 +6,8 @@
 #include <array>
 #include <charconv>
 #include <cstddef>
+#include <initializer_list>
+#include <utility>
 
 namespace sextant::capi {
 namespace {
@@ -53,12 +55,16 @@ constexpr DoubleField kDoubles[] = {
     {"divergence_max_velocity", &OdometryConfig::divergence_max_velocity},
     {"divergence_max_residual_rms", &OdometryConfig::divergence_max_residual_rms},
     {"min_match_ratio", &OdometryConfig::min_match_ratio},
+    {"stability_kappa", &OdometryConfig::stability_kappa},
+    {"degeneracy_ratio", &OdometryConfig::degeneracy_ratio},
 };
 constexpr IntField kInts[] = {
     {"point_filter_num", &OdometryConfig::point_filter_num},
     {"max_iteration", &OdometryConfig::max_iteration},
     {"num_neighbors", &OdometryConfig::num_neighbors},
     {"threads", &OdometryConfig::threads},
+    {"adaptive_voxel_target", &OdometryConfig::adaptive_voxel_target},
+    {"segment_min_cluster", &OdometryConfig::segment_min_cluster},
 };
 
 }  // namespace
@@ -75,6 +81,12 @@ Result<std::string> FormatOdometryOption(const OdometryConfig& config, std::stri
   if (key == "extrinsic_R") return List(config.extrinsic_R);
   if (key == "extrinsic_est_en") return std::string(config.extrinsic_est_en ? "true" : "false");
   if (key == "lidar_only") return std::string(config.lidar_only ? "true" : "false");
+  for (const auto& [name, field] : {std::pair{"adaptive_voxel", &OdometryConfig::adaptive_voxel},
+                                    std::pair{"range_image_filter", &OdometryConfig::range_image_filter},
+                                    std::pair{"stability_weighting", &OdometryConfig::stability_weighting},
+                                    std::pair{"degeneracy_remap", &OdometryConfig::degeneracy_remap}}) {
+    if (key == name) return std::string(config.*field ? "true" : "false");
+  }
   return Status(StatusCode::kNotFound, "unknown option '" + std::string(key) + "'");
 }
 

@@ -57,6 +57,27 @@ struct OdometryConfig {
   /// A scan matching fewer than this fraction of its points (once the map exists) is not inserted
   /// into the map and its update is discarded (garbage or a lost track); counted.
   double min_match_ratio = 0.05;
+
+  // Robustness methods (issue #11, docs/robustness.md: what each costs and buys).
+  /// Adaptive voxel filter: the scan leaf starts at filter_size_surf and moves ×0.98 / ×1.02 per
+  /// scan (within [0.05, 2] m) so that about adaptive_voxel_target points remain.
+  bool adaptive_voxel = false;
+  int adaptive_voxel_target = 10000;  ///< points wanted per filtered scan (adaptive_voxel)
+  /// Range-image segmentation (spinning LiDARs, >= 8 rings; other scans are skipped and counted):
+  /// clusters smaller than segment_min_cluster (dust, spray, mist) are dropped before matching.
+  bool range_image_filter = false;
+  int segment_min_cluster = 30;       ///< range-image cells: smaller clusters are noise
+  /// Stability-weighted residuals: each match's map neighbourhood (W(r) = 5 + 10·r/(r + κ)
+  /// neighbours) is stable when λ₂/λ₃ > 6; stable rows get R/w_s, unstable R/w_u (w_s = share of
+  /// stable matches, w_u = 1 − w_s).
+  bool stability_weighting = false;
+  double stability_kappa = 5.0;       ///< m: κ of the window W(r) (its midpoint range)
+  /// A pose direction is degenerate when its eigenvalue of HᵀR⁻¹H (position or rotation 3×3
+  /// block) is below this fraction of the block's largest; 0 = never flagged.
+  double degeneracy_ratio = 0.05;
+  /// Keep the IMU prediction along degenerate directions: the update's information is projected
+  /// onto the constrained subspace (solution remapping).
+  bool degeneracy_remap = false;
 };
 
 /// Sets one OdometryConfig field by its name (e.g. "filter_size_surf", "extrinsic_T" as
@@ -111,6 +132,21 @@ struct ScanResult {
   /// The scan matched fewer than min_match_ratio of its points: its update was discarded and it
   /// was not inserted into the map (`state` is the prediction).
   bool rejected = false;
+  // Robustness methods (docs/robustness.md); zero / false when the method is off.
+  double voxel_leaf = 0.0;          ///< m: leaf the scan was downsampled with
+  std::uint32_t points_noise = 0;   ///< dropped by range_image_filter: clusters too small (dust)
+  std::uint32_t points_ground = 0;  ///< labelled ground by range_image_filter (kept)
+  bool segmentation_skipped = false;  ///< range_image_filter on but the scan has < 8 rings (Livox)
+  std::uint32_t stable_matches = 0;   ///< stability_weighting: matches whose neighbourhood is stable
+  /// Degeneracy at the last iterate: ascending eigenvalues of the position (m⁻²) and rotation
+  /// (rad⁻²) 3×3 blocks of HᵀR⁻¹H with their unit axes in the world frame; the first
+  /// degenerate_* of each are below degeneracy_ratio × the block's largest (unconstrained).
+  std::array<double, 3> position_eigenvalues{};
+  std::array<Vec3, 3> position_axes{};
+  std::array<double, 3> rotation_eigenvalues{};
+  std::array<Vec3, 3> rotation_axes{};
+  std::uint8_t degenerate_position = 0;  ///< unconstrained position directions (0-3)
+  std::uint8_t degenerate_rotation = 0;  ///< unconstrained rotation directions (0-3)
 };
 
 /// Counters of everything the engine discarded, by reason.
@@ -128,6 +164,9 @@ struct OdometryCounters {
   std::uint64_t scans_rejected = 0;         ///< matched below min_match_ratio (see ScanResult::rejected)
   std::uint64_t divergences = 0;            ///< scans whose estimate diverged (see ScanResult::diverged)
   std::uint64_t reinitializations = 0;      ///< full restarts after repeated divergence
+  std::uint64_t scans_degenerate = 0;       ///< scans with at least one degenerate direction
+  std::uint64_t scans_segmentation_skipped = 0;  ///< range_image_filter skipped: < 8 rings
+  std::uint64_t points_noise = 0;           ///< points dropped by range_image_filter
 };
 
 /// The engine. Feed IMU samples and scans in time order (each stream on its own; scans are

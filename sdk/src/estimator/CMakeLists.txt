@@ -4,6 +4,8 @@ target_sources(sextant_sdk PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/imu_propagation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/point_to_plane.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/iterated_update.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/degeneracy.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stability_weights.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/static_initializer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/deskew.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scan_matcher.cpp

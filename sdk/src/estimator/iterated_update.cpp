@@ -96,6 +96,9 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
     StateMatrix hth;
     StateVector htz;
     Information(batch, options.default_variance, &hth, &htz);
+    report.information_eigenvalues = PoseInformationEigenvalues(hth);
+    report.degeneracy = AnalyzeDegeneracy(hth, options.degeneracy_ratio);
+    if (options.degeneracy_remap) ProjectOntoConstrained(report.degeneracy, &hth, &htz);
     const StateVector delta = BoxMinus(iterate, prior);
     const StateMatrix j_inv = InverseIterateJacobian(delta);
     covariance = j_inv * prior_covariance * j_inv.transpose();
@@ -108,7 +111,6 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
     iterate = BoxPlus(iterate, step);
     report.iterations = k + 1;
     report.updated = true;
-    report.information_eigenvalues = PoseInformationEigenvalues(hth);
     report.converged = step.cwiseAbs().maxCoeff() < options.convergence_epsilon;
     if (report.converged) break;
   }

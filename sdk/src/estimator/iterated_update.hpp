@@ -10,6 +10,7 @@
 #include <functional>
 #include <vector>
 
+#include "estimator/degeneracy.hpp"
 #include "estimator/nav_state.hpp"
 
 namespace sextant::estimator {
@@ -20,6 +21,7 @@ struct MeasurementBatch {
   Eigen::Matrix<double, Eigen::Dynamic, kDof> h;
   /// Per-measurement noise variances R_j (m); empty means all equal to the default variance.
   Eigen::VectorXd variance;
+  int stable = 0;  ///< rows whose neighbourhood is a stable plane (stability weighting)
 };
 
 /// Computes the measurements at a state iterate. Must be deterministic.
@@ -31,6 +33,8 @@ struct IteratedUpdateOptions {
   double convergence_epsilon = 1e-3;  ///< stop when every |δx| component is below this
   double default_variance = 0.001;    ///< R_j when the batch gives none (FAST-LIO's LASER_POINT_COV)
   int min_measurements = 3;           ///< fewer usable measurements: no update, reported
+  double degeneracy_ratio = 0.0;      ///< see AnalyzeDegeneracy (0 = nothing flagged)
+  bool degeneracy_remap = false;      ///< project the information onto the constrained subspace
 };
 
 /// What the update did.
@@ -44,6 +48,8 @@ struct IteratedUpdateReport {
   Eigen::Matrix<double, 6, 1> information_eigenvalues = Eigen::Matrix<double, 6, 1>::Zero();
   /// RMS of the residuals at the last iterate (m); 0 without measurements.
   double residual_rms = 0.0;
+  /// Degenerate directions of the information at the last iterate (before any projection).
+  Degeneracy degeneracy;
 };
 
 /// Largest over smallest of ascending `eigenvalues`: 0 when all are zero (no information), capped

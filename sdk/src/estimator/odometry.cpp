@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 
+#include "estimator/degeneracy.hpp"
 #include "estimator/deskew.hpp"
 #include "estimator/imu_propagation.hpp"
 #include "estimator/iterated_update.hpp"
@@ -17,6 +18,8 @@
 #include "estimator/static_initializer.hpp"
 #include "map/map_config.hpp"
 #include "math/so3.hpp"
+#include "preprocess/adaptive_voxel_filter.hpp"
+#include "preprocess/cluster_noise_filter.hpp"
 #include "preprocess/voxel_filter.hpp"
 
 namespace sextant {
@@ -53,6 +56,13 @@ ImuInput Average(const ImuSample& a, const ImuSample& b, double accel_scale) {
   return u;
 }
 
+preprocess::AdaptiveVoxelConfig MakeAdaptiveVoxelConfig(const OdometryConfig& c) {
+  preprocess::AdaptiveVoxelConfig a;
+  a.target_points = static_cast<std::uint32_t>(c.adaptive_voxel_target);
+  a.initial_leaf = static_cast<float>(c.filter_size_surf);
+  return a;
+}
+
 map::MapConfig MakeMapConfig(const OdometryConfig& c) {
   map::MapConfig m;
   m.type = c.map_type == "ivox" ? map::MapType::kIVox : map::MapType::kIkdTree;
@@ -70,7 +80,7 @@ class OdometryImpl final : public Odometry {
  public:
   OdometryImpl(const OdometryConfig& config, Logger logger, std::unique_ptr<map::PointMap> map)
       : config_(config), logger_(std::move(logger)), map_(std::move(map)),
-        cube_(config.cube_side_length, config.det_range) {
+        cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)) {
     estimator::StaticInitializerOptions init;
     init.window_s = config.init_window;
     init.gravity_magnitude = config.gravity;
@@ -86,6 +96,11 @@ class OdometryImpl final : public Odometry {
     matcher_.reassociate_distance = kReassociateDistance;
     update_.max_iteration = config.max_iteration;
     update_.default_variance = config.laser_point_cov;
+    update_.degeneracy_ratio = config.degeneracy_ratio;
+    update_.degeneracy_remap = config.degeneracy_remap;
+    matcher_.stability.enabled = config.stability_weighting;
+    matcher_.stability.kappa = config.stability_kappa;
+    segmentation_.min_cluster_points = static_cast<std::uint32_t>(config.segment_min_cluster);
   }
 
   Status AddImu(const ImuSample& sample) override;
@@ -110,6 +125,9 @@ class OdometryImpl final : public Odometry {
   std::string DivergenceReason(const ScanResult& result) const;
   void Recover(TimeNs t_end, const std::string& reason, ScanResult* result);
   void Restart(TimeNs t_end);
+  NavState CarryGoodState(TimeNs t_end) const;
+  void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result);
+  std::vector<std::uint32_t> Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result);
   void InsertIntoMap(const std::vector<Eigen::Vector3d>& points);
   void ResetImuRatePose();
   Status CheckScanClock(const Scan& scan);
@@ -123,6 +141,8 @@ class OdometryImpl final : public Odometry {
   estimator::ImuNoise noise_;
   estimator::ScanMatcherOptions matcher_;
   estimator::IteratedUpdateOptions update_;
+  preprocess::AdaptiveVoxelFilter adaptive_voxel_;
+  preprocess::RangeImageConfig segmentation_;
 
   bool initialized_ = false;
   double accel_scale_ = 1.0;
@@ -378,14 +398,34 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
     kept.points.push_back(p);
     kept_index.push_back(i);
   }
+  if (config_.range_image_filter) DropNoise(&kept, &kept_index, result);
   const std::vector<Eigen::Vector3f> deskewed = estimator::DeskewScan(kept, t_end, knots, state_);
-  const std::vector<std::uint32_t> voxel = preprocess::VoxelDownsample(deskewed, static_cast<float>(config_.filter_size_surf));
+  const std::vector<std::uint32_t> voxel = Downsample(deskewed, result);
   std::vector<Eigen::Vector3f> out;
   for (std::uint32_t v : voxel) {
     out.push_back(deskewed[v]);
     source->push_back(kept_index[v]);
   }
   return out;
+}
+
+// range_image_filter: small clusters (dust, spray) leave before deskew and downsampling.
+void OdometryImpl::DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result) {
+  const preprocess::ClusterNoiseReport noise = preprocess::DropNoiseClusters(segmentation_, &kept->points, kept_index);
+  result->points_noise = noise.noise;
+  result->points_ground = noise.ground;
+  result->segmentation_skipped = noise.skipped;
+  counters_.points_noise += noise.noise;
+  if (noise.skipped) ++counters_.scans_segmentation_skipped;
+}
+
+std::vector<std::uint32_t> OdometryImpl::Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result) {
+  if (!config_.adaptive_voxel) {
+    result->voxel_leaf = config_.filter_size_surf;
+    return preprocess::VoxelDownsample(deskewed, static_cast<float>(config_.filter_size_surf));
+  }
+  result->voxel_leaf = static_cast<double>(adaptive_voxel_.leaf());
+  return adaptive_voxel_.Filter(deskewed);
 }
 
 void OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points) {
@@ -436,7 +476,12 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   const NavState prior = state_;
   const StateMatrix prior_covariance = covariance_;
   estimator::ScanMatcher matcher(points, *map_, matcher_);
-  const estimator::MeasurementModel model = [&](const NavState& iterate) { return matcher.Match(iterate); };
+  int stable = 0;  // stability weighting: stable rows at the last iterate
+  const estimator::MeasurementModel model = [&](const NavState& iterate) {
+    estimator::MeasurementBatch batch = matcher.Match(iterate);
+    stable = batch.stable;
+    return batch;
+  };
   const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update_, &state_, &covariance_);
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;
@@ -444,6 +489,9 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   result->residual_rms = report.residual_rms;
   for (int k = 0; k < 6; ++k) result->information_eigenvalues[static_cast<std::size_t>(k)] = report.information_eigenvalues(k);
   result->information_condition = estimator::ConditionNumber(report.information_eigenvalues);
+  result->stable_matches = static_cast<std::uint32_t>(stable);
+  estimator::ReportDegeneracy(report.degeneracy, state_.rotation, result);
+  if (report.updated && report.degeneracy.any()) ++counters_.scans_degenerate;
   if (!report.updated) ++counters_.scans_without_matches;
   const double needed = config_.min_match_ratio * static_cast<double>(points.size());
   if (static_cast<double>(result->matches) < needed) {  // garbage or a lost track: keep the prediction
@@ -498,10 +546,7 @@ void OdometryImpl::Recover(TimeNs t_end, const std::string& reason, ScanResult* 
   }
   // The last good state carried to this scan's end at constant velocity, with its pose and
   // velocity uncertainty inflated so that the next scans can pull it back.
-  const double dt = NsToSeconds(t_end - good_time_);
-  state_ = good_state_;
-  state_.position += state_.velocity * dt;
-  state_.rotation = state_.rotation * math::Exp(good_omega_ * dt);
+  state_ = CarryGoodState(t_end);
   cv_omega_ = good_omega_;
   covariance_ = good_covariance_;
   covariance_.block<3, 3>(estimator::kRot, estimator::kRot) += Eigen::Matrix3d::Identity() * 1e-3;
@@ -510,7 +555,18 @@ void OdometryImpl::Recover(TimeNs t_end, const std::string& reason, ScanResult* 
   state_time_ = t_end;
 }
 
-// A fresh map; with an IMU a new static initialization, without one the last good pose at rest.
+NavState OdometryImpl::CarryGoodState(TimeNs t_end) const {
+  const double dt = NsToSeconds(t_end - good_time_);
+  NavState x = good_state_;
+  x.position += x.velocity * dt;
+  x.rotation = x.rotation * math::Exp(good_omega_ * dt);
+  return x;
+}
+
+// A fresh map. With an IMU and a good scan before: that scan's state carried forward (a warm
+// restart; waiting for a new static initialization would lose the rest of a run that never stops
+// moving); with an IMU and no good scan: a new static initialization; without an IMU: the last
+// good pose at rest.
 void OdometryImpl::Restart(TimeNs t_end) {
   ++counters_.reinitializations;
   consecutive_divergences_ = 0;
@@ -519,6 +575,8 @@ void OdometryImpl::Restart(TimeNs t_end) {
     map_ = std::move(*fresh);
   }
   cube_ = estimator::LocalMapCube(config_.cube_side_length, config_.det_range);
+  const bool warm = have_good_ && !config_.lidar_only;
+  const NavState carried = have_good_ ? CarryGoodState(t_end) : NavState();
   const NavState keep = have_good_ ? good_state_ : NavState();
   have_good_ = false;
   state_ = NavState();
@@ -530,6 +588,11 @@ void OdometryImpl::Restart(TimeNs t_end) {
     state_.position = keep.position;
     state_.extrinsic_rotation = keep.extrinsic_rotation;
     state_.extrinsic_translation = keep.extrinsic_translation;
+    return;
+  }
+  if (warm) {
+    state_ = carried;
+    covariance_.block<3, 3>(estimator::kVel, estimator::kVel) += Eigen::Matrix3d::Identity() * 1e-1;
     return;
   }
   initialized_ = false;

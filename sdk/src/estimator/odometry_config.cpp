@@ -124,6 +124,14 @@ const std::vector<Entry>& Table() {
       Double("divergence_max_velocity", &OdometryConfig::divergence_max_velocity),
       Double("divergence_max_residual_rms", &OdometryConfig::divergence_max_residual_rms),
       Double("min_match_ratio", &OdometryConfig::min_match_ratio),
+      Bool("adaptive_voxel", &OdometryConfig::adaptive_voxel),
+      Int("adaptive_voxel_target", &OdometryConfig::adaptive_voxel_target),
+      Bool("range_image_filter", &OdometryConfig::range_image_filter),
+      Int("segment_min_cluster", &OdometryConfig::segment_min_cluster),
+      Bool("stability_weighting", &OdometryConfig::stability_weighting),
+      Double("stability_kappa", &OdometryConfig::stability_kappa),
+      Double("degeneracy_ratio", &OdometryConfig::degeneracy_ratio),
+      Bool("degeneracy_remap", &OdometryConfig::degeneracy_remap),
   };
   return table;
 }
@@ -171,6 +179,10 @@ Status ValidateOdometryConfig(const OdometryConfig& c) {
       Require(c.divergence_max_velocity > 0, "divergence_max_velocity", "> 0"),
       Require(c.divergence_max_residual_rms > 0, "divergence_max_residual_rms", "> 0"),
       Require(c.min_match_ratio >= 0 && c.min_match_ratio < 1, "min_match_ratio", "in [0, 1)"),
+      Require(c.adaptive_voxel_target >= 1, "adaptive_voxel_target", ">= 1"),
+      Require(c.segment_min_cluster >= 1, "segment_min_cluster", ">= 1"),
+      Require(c.stability_kappa > 0, "stability_kappa", "> 0"),
+      Require(c.degeneracy_ratio >= 0 && c.degeneracy_ratio < 1, "degeneracy_ratio", "in [0, 1)"),
   };
   for (const Status& s : checks) {
     if (!s.ok()) return s;

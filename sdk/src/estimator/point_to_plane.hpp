@@ -30,6 +30,7 @@ Eigen::Vector3d PointInWorld(const NavState& x, const Eigen::Vector3d& point_lid
 struct PlaneResidual {
   double z = 0.0;
   Eigen::Matrix<double, 1, kDof> h = Eigen::Matrix<double, 1, kDof>::Zero();
+  bool stable = false;  ///< stability weighting: the match's neighbourhood is a stable plane
 };
 PlaneResidual PointToPlaneResidual(const NavState& x, const Eigen::Vector3d& point_lidar,
                                    const Plane& plane, bool with_extrinsic);

@@ -15,7 +15,7 @@ struct Scratch {
 };
 
 // Searches the neighbours of `world` and fits their plane into `a`.
-void Associate(const Eigen::Vector3d& world, const map::PointMap& map, const ScanMatcherOptions& options,
+void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& map, const ScanMatcherOptions& options,
                Scratch& scratch, ScanMatcher::Association& a) {
   ++scratch.searches;
   a.searched = true;
@@ -24,14 +24,26 @@ void Associate(const Eigen::Vector3d& world, const map::PointMap& map, const Sca
   const map::MapPoint query{static_cast<float>(world.x()), static_cast<float>(world.y()),
                             static_cast<float>(world.z())};
   const auto k = static_cast<std::size_t>(options.num_neighbors);
-  map.Knn(query, k, options.max_neighbor_distance, scratch.neighbours);
+  // Stability weighting reads a wider neighbourhood in the same query (its first k are the k-NN).
+  const std::size_t window =
+      options.stability.enabled ? std::max(k, StabilityWindow(range, options.stability)) : k;
+  map.Knn(query, window, options.max_neighbor_distance, scratch.neighbours);
   if (scratch.neighbours.size() < k) return;
   scratch.positions.clear();
-  for (const map::Neighbor& n : scratch.neighbours) scratch.positions.emplace_back(n.p.x, n.p.y, n.p.z);
+  for (std::size_t i = 0; i < k; ++i) {
+    const map::Neighbor& n = scratch.neighbours[i];
+    scratch.positions.emplace_back(n.p.x, n.p.y, n.p.z);
+  }
   const std::optional<Plane> plane = FitPlane(scratch.positions, options.plane_threshold);
   if (!plane) return;
   a.has_plane = true;
   a.plane = *plane;
+  if (!options.stability.enabled) return;
+  for (std::size_t i = k; i < scratch.neighbours.size(); ++i) {
+    const map::Neighbor& n = scratch.neighbours[i];
+    scratch.positions.emplace_back(n.p.x, n.p.y, n.p.z);
+  }
+  a.stable = IsStablePlane(scratch.positions, options.stability.plane_ratio);
 }
 
 std::optional<PlaneResidual> MatchPoint(const Eigen::Vector3d& point, const map::PointMap& map,
@@ -39,11 +51,25 @@ std::optional<PlaneResidual> MatchPoint(const Eigen::Vector3d& point, const map:
                                         Scratch& scratch, ScanMatcher::Association& a) {
   const Eigen::Vector3d world = PointInWorld(iterate, point);
   const double reuse2 = options.reassociate_distance * options.reassociate_distance;
-  if (!a.searched || (world - a.searched_at).squaredNorm() > reuse2) Associate(world, map, options, scratch, a);
+  if (!a.searched || (world - a.searched_at).squaredNorm() > reuse2) Associate(world, point.norm(), map, options, scratch, a);
   if (!a.has_plane) return std::nullopt;
   PlaneResidual residual = PointToPlaneResidual(iterate, point, a.plane, options.with_extrinsic);
   if (!PassesResidualGate(residual.z / options.gate_scale, point)) return std::nullopt;
+  residual.stable = a.stable;
   return residual;
+}
+
+// R_j = σ²/w_j with the scan's stable / unstable weights (rows in point order).
+void ApplyStabilityWeights(const std::vector<std::optional<PlaneResidual>>& results, const ScanMatcherOptions& options,
+                           MeasurementBatch* batch) {
+  const StabilityWeights w = ComputeStabilityWeights(static_cast<std::size_t>(batch->stable),
+                                                     static_cast<std::size_t>(batch->z.size()),
+                                                     options.stability.min_weight);
+  Eigen::Index row = 0;
+  for (const auto& r : results) {
+    if (!r) continue;
+    batch->variance(row++) = options.variance / (r->stable ? w.stable : w.unstable);
+  }
 }
 
 }  // namespace
@@ -82,8 +108,10 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
     if (!r) continue;
     batch.z(row) = r->z;
     batch.h.row(row) = r->h;
+    if (r->stable) ++batch.stable;
     ++row;
   }
+  if (options_.stability.enabled) ApplyStabilityWeights(results, options_, &batch);
   return batch;
 }
 

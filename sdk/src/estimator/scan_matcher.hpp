@@ -11,6 +11,7 @@
 #include "estimator/iterated_update.hpp"
 #include "estimator/nav_state.hpp"
 #include "estimator/point_to_plane.hpp"
+#include "estimator/stability_weights.hpp"
 #include "map/point_map.hpp"
 
 namespace sextant::estimator {
@@ -29,6 +30,7 @@ struct ScanMatcherOptions {
   /// m: across the iterations of one update, a point keeps its neighbours' plane while the
   /// iterate moves it less than this from where they were searched (0: search at every iterate).
   double reassociate_distance = 0.0;
+  StabilityOptions stability;  ///< stability-weighted residuals (off by default)
 };
 
 /// Matching of one scan over the iterations of its update. A point's nearest neighbours and plane
@@ -51,6 +53,7 @@ class ScanMatcher {
     Eigen::Vector3d searched_at;   ///< world position of the point at that search
     bool has_plane = false;        ///< a valid plane was found
     Plane plane;                   ///< that plane
+    bool stable = false;           ///< stability weighting: its neighbourhood is a stable plane
   };
 
  private:

@@ -3,4 +3,5 @@
 target_sources(sextant_sdk PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/voxel_filter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_voxel_filter.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/range_image_segmentation.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/range_image_segmentation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cluster_noise_filter.cpp)

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -28,7 +29,11 @@ const char* HealthCsvWriter::Header() {
   return "sequence,t,points_in,points_blind,points_used,deskewed,matches,iterations,converged,"
          "first_scan,eig0,eig1,eig2,eig3,eig4,eig5,map_points,x,y,z,qx,qy,qz,qw,vx,vy,vz,"
          "bgx,bgy,bgz,bax,bay,baz,gx,gy,gz,ext_qx,ext_qy,ext_qz,ext_qw,ext_x,ext_y,ext_z,"
-         "sigma_rot_x,sigma_rot_y,sigma_rot_z,sigma_x,sigma_y,sigma_z,engine_ms,rss_mb";
+         "sigma_rot_x,sigma_rot_y,sigma_rot_z,sigma_x,sigma_y,sigma_z,engine_ms,rss_mb,diverged,rejected,"
+         "voxel_leaf,points_noise,points_ground,stable_matches,degenerate_position,degenerate_rotation,"
+         "pos_eig0,pos_eig1,pos_eig2,pos_axis0_x,pos_axis0_y,pos_axis0_z,pos_axis1_x,pos_axis1_y,pos_axis1_z,"
+         "pos_axis2_x,pos_axis2_y,pos_axis2_z,rot_eig0,rot_eig1,rot_eig2,rot_axis0_x,rot_axis0_y,rot_axis0_z,"
+         "rot_axis1_x,rot_axis1_y,rot_axis1_z,rot_axis2_x,rot_axis2_y,rot_axis2_z";
 }
 
 Result<HealthCsvWriter> HealthCsvWriter::Open(const std::string& path) {
@@ -46,6 +51,20 @@ HealthCsvWriter::~HealthCsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
+// The robustness columns (docs/robustness.md), appended after engine_ms; the row's newline.
+bool HealthCsvWriter::WriteRobustness(const ScanResult& r) {
+  bool ok = std::fprintf(file_, ",%d,%d,%.6g,%u,%u,%u,%u,%u", r.diverged ? 1 : 0, r.rejected ? 1 : 0, r.voxel_leaf, r.points_noise, r.points_ground,
+                         r.stable_matches, static_cast<unsigned>(r.degenerate_position),
+                         static_cast<unsigned>(r.degenerate_rotation)) >= 0;
+  const auto block = [this](const std::array<double, 3>& eigenvalues, const std::array<Vec3, 3>& axes) {
+    bool written = std::fprintf(file_, ",%.6g,%.6g,%.6g", eigenvalues[0], eigenvalues[1], eigenvalues[2]) >= 0;
+    for (const Vec3& a : axes) written = written && std::fprintf(file_, ",%.6f,%.6f,%.6f", a.x, a.y, a.z) >= 0;
+    return written;
+  };
+  ok = ok && block(r.position_eigenvalues, r.position_axes) && block(r.rotation_eigenvalues, r.rotation_axes);
+  return ok && std::fputc('\n', file_) != EOF;
+}
+
 void HealthCsvWriter::Write(const ScanResult& r, double engine_ms) {
   const State& s = r.state;
   const auto sigma = [&s](int i) {
@@ -56,7 +75,7 @@ void HealthCsvWriter::Write(const ScanResult& r, double engine_ms) {
       file_,
       "%u,%.9f,%u,%u,%u,%zu,%u,%d,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%llu,"
       "%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f,%.6f,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-      "%.9g,%.9g,%.9g,%.12f,%.12f,%.12f,%.12f,%.9f,%.9f,%.9f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f,%.1f\n",
+      "%.9g,%.9g,%.9g,%.12f,%.12f,%.12f,%.12f,%.9f,%.9f,%.9f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.3f,%.1f",
       r.sequence, NsToSeconds(s.pose.t), r.points_in, r.points_blind, r.points_used, r.deskewed.size(),
       r.matches, r.iterations, r.converged ? 1 : 0, r.first_scan ? 1 : 0, e[0], e[1], e[2], e[3], e[4],
       e[5], static_cast<unsigned long long>(r.map_points), s.pose.position.x, s.pose.position.y,
@@ -66,7 +85,7 @@ void HealthCsvWriter::Write(const ScanResult& r, double engine_ms) {
       s.extrinsic_rotation.x, s.extrinsic_rotation.y, s.extrinsic_rotation.z, s.extrinsic_rotation.w,
       s.extrinsic_translation.x, s.extrinsic_translation.y, s.extrinsic_translation.z, sigma(0),
       sigma(1), sigma(2), sigma(3), sigma(4), sigma(5), engine_ms, ResidentMegabytes());
-  if (n < 0) failed_ = true;
+  if (n < 0 || !WriteRobustness(r)) failed_ = true;
 }
 
 Status HealthCsvWriter::Close() {

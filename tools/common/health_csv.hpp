@@ -32,6 +32,7 @@ class HealthCsvWriter {
 
  private:
   HealthCsvWriter(std::FILE* file, std::string path) : file_(file), path_(std::move(path)) {}
+  bool WriteRobustness(const ScanResult& r);
   std::FILE* file_ = nullptr;
   std::string path_;
   bool failed_ = false;

@@ -30,6 +30,7 @@ struct SimArgs {
   bool no_noise = false;       ///< --no-noise
   bool no_saturation = false;  ///< --no-saturation
   double dropout = 0.0;        ///< --dropout: LiDAR return loss probability
+  double dust = 0.0;           ///< --dust: airborne dust density, 1/m
   std::int64_t start_s = 1'700'000'000;  ///< --start-time: s since the Unix epoch
   bool quiet = false;          ///< --quiet: no progress bar
 };
@@ -90,6 +91,7 @@ int Run(SimArgs a) {
   }
   sim::LidarSimOptions lo = sim::LidarOptionsFor(c);
   lo.dropout_probability = a.dropout;
+  lo.dust_density = a.dust;
   auto lidar = sim::MakeLidarModel(c.sensor, lo);
   if (!lidar) {
     std::fprintf(stderr, "sextant sim: %s\n", lidar.status().ToString().c_str());
@@ -144,6 +146,9 @@ void AddOptions(CLI::App& app, SimArgs* a) {
   app.add_flag("--dual-return", c.dual_return, "Velodyne dual-return packets");
   app.add_option("--dropout", a->dropout, "Probability that a LiDAR return is lost")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--dust", a->dust,
+                 "Airborne dust, particles per metre of beam: spurious returns within 8 m (0.05 = a dusty tunnel)")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str();
   app.add_option("--start-time", a->start_s, "Time of the first sample, integer s since the Unix epoch")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{9'000'000'000}))->capture_default_str();
   app.add_flag("--quiet,-q", a->quiet, "No progress bar");

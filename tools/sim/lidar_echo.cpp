@@ -17,18 +17,28 @@ EchoCaster::EchoCaster(const LidarSimOptions& options, double max_range)
     : rng_(options.seed),
       sigma_(options.range_noise_sigma),
       dropout_(options.dropout_probability),
-      max_range_(options.max_range > 0.0 ? options.max_range : max_range) {}
+      max_range_(options.max_range > 0.0 ? options.max_range : max_range),
+      dust_density_(options.dust_density),
+      dust_max_range_(options.dust_max_range) {}
 
 LidarEcho EchoCaster::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                            const CastFunction& cast) {
   const bool dropped = rng_.Uniform() < dropout_;
   const double noise = sigma_ * rng_.Gaussian();
+  // Distance to the first dust particle on the beam: −ln(U)/μ (1 − U keeps the log finite).
+  const double dust = dust_density_ > 0.0 ? -std::log(1.0 - rng_.Uniform()) / dust_density_ : 0.0;
   LidarEcho echo;
   RayHit hit;
-  if (dropped || !cast(origin, direction, max_range_, &hit) || !(hit.range > 0.0) ||
-      hit.range > max_range_) {
+  const bool surface = !dropped && cast(origin, direction, max_range_, &hit) && hit.range > 0.0 && hit.range <= max_range_;
+  if (!dropped && dust_density_ > 0.0 && dust <= dust_max_range_ && (!surface || dust < hit.range)) {
+    // A particle: a weak return at its distance (plus the same range noise), no surface normal.
+    echo.true_range = dust;
+    echo.range = std::max(0.01, dust + noise);
+    echo.hit = true;
+    echo.intensity = LidarIntensity(0.05, 1.0, dust);
     return echo;
   }
+  if (!surface) return echo;
   echo.true_range = hit.range;
   echo.range = hit.range + noise;
   if (!(echo.range > 0.0)) return echo;

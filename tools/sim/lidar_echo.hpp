@@ -26,8 +26,9 @@ struct LidarEcho {
 std::uint8_t LidarIntensity(double reflectivity, double cos_incidence, double range);
 
 /// Casts beams for one sensor. Draws per cast, in this order: one uniform (dropout), then one
-/// Gaussian (noise), whether or not the beam hits (a model that casts extra beams only on a hit,
-/// like the Velodyne dual-return edge beam, says so). Thread-safety: not thread-safe (owns the RNG).
+/// Gaussian (noise), then, only with dust_density > 0, one uniform (the dust distance), whether
+/// or not the beam hits (a model that casts extra beams only on a hit, like the Velodyne
+/// dual-return edge beam, says so). Thread-safety: not thread-safe (owns the RNG).
 class EchoCaster {
  public:
   /// `max_range`: the model's; options.max_range > 0 overrides it.
@@ -42,6 +43,8 @@ class EchoCaster {
   double sigma_;
   double dropout_;
   double max_range_;
+  double dust_density_;
+  double dust_max_range_;
 };
 
 }  // namespace sextant::sim

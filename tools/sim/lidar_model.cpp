@@ -17,6 +17,10 @@ Status CheckLidarSimOptions(const LidarSimOptions& o) {
   if (!(o.max_range >= 0.0) || !std::isfinite(o.max_range)) {
     return Status(StatusCode::kInvalidArgument, "LiDAR max_range must be a finite value >= 0 m (0 = the model's)");
   }
+  if (!(o.dust_density >= 0.0) || !std::isfinite(o.dust_density) || !(o.dust_max_range > 0.0) ||
+      !std::isfinite(o.dust_max_range)) {
+    return Status(StatusCode::kInvalidArgument, "LiDAR dust_density must be a finite value >= 0 /m and dust_max_range > 0 m");
+  }
   if (o.capture_latency_ns < 0) {
     return Status(StatusCode::kInvalidArgument, "LiDAR capture_latency_ns must be >= 0");
   }

@@ -24,6 +24,11 @@ struct LidarSimOptions {
   std::uint64_t seed = 1;            ///< noise and dropout RNG seed
   double rotation_rpm = 600.0;       ///< Velodyne: spin rate, 300..1200 rpm (600 = 10 Hz)
   TimeNs capture_latency_ns = 50'000;  ///< capture time = the packet's last firing + this (≥ 0)
+  /// 1/m: airborne dust (a dusty tunnel or mine): each beam meets a particle after an
+  /// exponentially distributed distance with this rate (Beer-Lambert) and returns from it when
+  /// that is nearer than the surface and dust_max_range; 0 = clear air (no extra draws).
+  double dust_density = 0.0;
+  double dust_max_range = 8.0;       ///< m: particles farther than this return too weakly to count
 };
 
 /// One simulated sensor. Emission is stateful (packet counters, frame counters, the scan phase

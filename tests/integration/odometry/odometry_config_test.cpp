@@ -26,7 +26,11 @@ TEST(OdometryConfig, EveryKeyCanBeSetAndUnknownKeysAreRefused) {
     const char* value = key == "extrinsic_T" ? "0,0,0"
                         : key == "extrinsic_R" ? "1,0,0,0,1,0,0,0,1"
                         : key == "map_type"    ? "ikd_tree"
-                        : key == "extrinsic_est_en" || key == "lidar_only" ? "false"
+                        : key == "extrinsic_est_en" || key == "lidar_only" || key == "adaptive_voxel" ||
+                                  key == "range_image_filter" || key == "stability_weighting" ||
+                                  key == "degeneracy_remap"
+                              ? "false"
+                        : key == "degeneracy_ratio" ? "0.05"
                                                     : "5";
     EXPECT_TRUE(SetOdometryOption(&fresh, key, value).ok()) << key;
   }

@@ -75,7 +75,10 @@ TEST(OdometryConfigFile, EveryEngineKeyIsAcceptedFlatOrInASection) {
     const std::string value = key == "extrinsic_T" ? "[0.1, 0.2, 0.3]"
                               : key == "extrinsic_R" ? "[1, 0, 0, 0, 1, 0, 0, 0, 1]"
                               : key == "map_type"    ? "ivox"
-                              : key == "extrinsic_est_en" || key == "lidar_only" ? "true"
+                              : key == "extrinsic_est_en" || key == "lidar_only" || key == "adaptive_voxel" ||
+                                        key == "range_image_filter" || key == "stability_weighting" ||
+                                        key == "degeneracy_remap"
+                                    ? "true"
                                                           : "7";
     flat += key + ": " + value + "\n";
     nested += "  " + key + ": " + value + "\n";

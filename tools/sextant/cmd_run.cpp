@@ -15,9 +15,8 @@
 
 #include "common/health_csv.hpp"
 #include "common/map_accumulator.hpp"
-#include "common/map_plot.hpp"
 #include "common/odometry_config_file.hpp"
-#include "common/point_writers.hpp"
+#include "common/run_outputs.hpp"
 #include "common/progress.hpp"
 #include "run_live.hpp"
 #include "sextant/command.hpp"
@@ -212,7 +211,7 @@ std::string WhyNoTrajectory(const RunState& s, const CaptureSource& source) {
   }
   if (s.odometry->counters().imu_samples == 0) {
     return "no IMU samples in " + info.path + " (IMU source: " + drivers::CaptureImuSourceName(info.imu) +
-           "); LiDAR-only mode is not supported yet";
+           "); run with --lidar-only to go without one";
   }
   if (!s.odometry->initialized()) {
     const std::string why = s.odometry->initialization_status();
@@ -221,39 +220,9 @@ std::string WhyNoTrajectory(const RunState& s, const CaptureSource& source) {
   return "the engine produced no pose";
 }
 
-Status WriteMapPly(const std::string& path, const std::vector<MapPoint>& points) {
-  drivers::VelodyneScan cloud;  // the PLY writer's point type; ring/return/time stay 0
-  cloud.points.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    cloud.points[i].x = points[i].x;
-    cloud.points[i].y = points[i].y;
-    cloud.points[i].z = points[i].z;
-    cloud.points[i].intensity = static_cast<std::uint8_t>(std::clamp(points[i].intensity, 0.0F, 255.0F));
-  }
-  return WritePly(path, cloud);
-}
-
 Status WriteOutputs(const RunArgs& a, RunState* s) {
-  if (s->health) {
-    const Status st = s->health->Close();
-    if (!st.ok()) return st;
-  }
-  if (!a.trajectory.empty()) {
-    const Status st = WriteTumTrajectory(a.trajectory, s->trajectory);
-    if (!st.ok()) return st;
-  }
-  if (!a.imu_trajectory.empty()) {
-    const Status st = WriteTumTrajectory(a.imu_trajectory, s->imu_trajectory);
-    if (!st.ok()) return st;
-  }
-  if (!s->map) return Status::Ok();
-  const std::vector<MapPoint> points = s->map->Points();
-  if (!a.map.empty()) {
-    const Status st = WriteMapPly(a.map, points);
-    if (!st.ok()) return st;
-  }
-  if (!a.png.empty()) return WriteMapTopView(a.png, points, s->trajectory);
-  return Status::Ok();
+  return WriteRunOutputs({a.trajectory, a.imu_trajectory, a.map, a.png}, s->trajectory, s->imu_trajectory,
+                         s->map ? &*s->map : nullptr, &s->health);
 }
 
 // Replays every event; the capture's error (if any) after all it delivered.

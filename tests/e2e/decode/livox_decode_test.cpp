@@ -84,7 +84,9 @@ struct CommandOutput {
 };
 
 CommandOutput RunCli(const std::string& args) {
-  const std::string err = std::string(SEXTANT_TEST_OUTPUT_DIR) + "/livox_decode.stderr";
+  // One stderr file per test: ctest runs this binary's tests as parallel processes.
+  const std::string err = std::string(SEXTANT_TEST_OUTPUT_DIR) + "/livox_decode_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".stderr";
   const testing::CommandLines run = testing::RunCommandLines(std::string(SEXTANT_CLI) + " " + args + " 2>" + err);
   std::ifstream in(err);
   std::stringstream text;

@@ -77,11 +77,6 @@ struct RunState {
   std::uint64_t first_scans = 0;    // results that only seeded the map
 };
 
-bool EngineHasOption(const std::string& key) {
-  const std::vector<std::string> keys = OdometryOptionKeys();
-  return std::find(keys.begin(), keys.end(), key) != keys.end();
-}
-
 drivers::CaptureSourceOptions SourceOptions(const RunArgs& a) {
   drivers::CaptureSourceOptions o;
   o.sensor_model = a.model;
@@ -95,29 +90,13 @@ drivers::CaptureSourceOptions SourceOptions(const RunArgs& a) {
 }
 
 // Engine defaults < recording metadata < --config < --set (and --threads, --lidar-only).
-Status BuildConfig(const RunArgs& a, const drivers::CaptureInfo& info, OdometryConfig* config,
+Status BuildConfig(const RunCommonArgs& a, const drivers::CaptureInfo& info, OdometryConfig* config,
                    std::vector<std::string>* notes, int* code) {
-  *code = kExitFailure;
   for (const auto& [key, value] : info.odometry_settings) {
     const Status st = SetOdometryOption(config, key, value);
     if (!st.ok()) notes->push_back("metadata setting " + key + " not applied: " + st.message());
   }
-  if (!a.config.empty()) {
-    const Status st = ApplyOdometryConfigFile(a.config, config, notes);
-    if (!st.ok()) return st;
-  }
-  *code = kExitUsage;
-  for (const std::string& set : a.sets) {
-    const Status st = ApplyOdometrySetting(set, config);
-    if (!st.ok()) return st;
-  }
-  if (a.threads > 0) config->threads = a.threads;
-  if (a.lidar_only) {
-    const Status st = SetOdometryOption(config, "lidar_only", "true");
-    if (!st.ok()) return st;
-  }
-  *code = kExitFailure;
-  return ValidateOdometryConfig(*config);
+  return ApplyRunSettings(a, config, notes, code);
 }
 
 void TakeResults(RunState* s) {
@@ -259,17 +238,13 @@ int Run(const RunArgs& a, const GlobalOptions& g) {
   if (a.live && !a.capture.empty()) return Fail("give a capture or --live, not both", kExitUsage);
   if (a.live) return RunLive(Common(a), a.live_args, g);
   if (a.capture.empty()) return Fail("a capture is required (or --live with sensor sources)", kExitUsage);
-  if (a.lidar_only && !EngineHasOption("lidar_only")) {
-    return Fail("--lidar-only: LiDAR-only mode is not supported yet (the engine has no "
-                "constant-velocity mode; issue #9)");
-  }
   const Clock::time_point start = Clock::now();
   Result<std::unique_ptr<CaptureSource>> source = CaptureSource::Open(a.capture, SourceOptions(a));
   if (!source) return Fail(source.status().ToString());
   OdometryConfig config;
   std::vector<std::string> notes;
   int code = kExitFailure;
-  const Status config_status = BuildConfig(a, (*source)->info(), &config, &notes, &code);
+  const Status config_status = BuildConfig(Common(a), (*source)->info(), &config, &notes, &code);
   if (!config_status.ok()) return Fail(config_status.message(), code);
   RunState s;
   Result<std::unique_ptr<Odometry>> odometry = Odometry::Create(config, Logger({}, g.log_level));

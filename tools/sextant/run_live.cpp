@@ -124,9 +124,9 @@ Result<drivers::LivePipelineOptions> PipelineOptions(const RunCommonArgs& c, con
   return o;
 }
 
-// Engine defaults < --config < --set (then --threads, --lidar-only): offline precedence without
-// the recording's metadata, which live traffic does not carry.
-Status BuildConfig(const RunCommonArgs& a, OdometryConfig* config, std::vector<std::string>* notes, int* code) {
+}  // namespace
+
+Status ApplyRunSettings(const RunCommonArgs& a, OdometryConfig* config, std::vector<std::string>* notes, int* code) {
   *code = kExitFailure;
   if (!a.config.empty()) {
     const Status st = ApplyOdometryConfigFile(a.config, config, notes);
@@ -145,6 +145,8 @@ Status BuildConfig(const RunCommonArgs& a, OdometryConfig* config, std::vector<s
   *code = kExitFailure;
   return ValidateOdometryConfig(*config);
 }
+
+namespace {
 
 void PrintPose(const char* kind, const Pose& p, bool jsonl) {
   std::string tum = FormatTumTrajectory({p});  // "t x y z qx qy qz qw\n", exact time digits
@@ -321,16 +323,13 @@ Status EngineLoop(LivePipeline* pipeline, LiveState* s, double duration_s) {
 }  // namespace
 
 int RunLive(const RunCommonArgs& a, const LiveRunArgs& l, const GlobalOptions& g) {
-  const std::vector<std::string> keys = OdometryOptionKeys();
-  if (a.lidar_only && std::find(keys.begin(), keys.end(), "lidar_only") == keys.end()) {
-    return Fail("--lidar-only: LiDAR-only mode is not supported by this engine");
-  }
   Result<drivers::LivePipelineOptions> options = PipelineOptions(a, l, g);
   if (!options) return Fail(options.status().message(), kExitUsage);
   OdometryConfig config;
   std::vector<std::string> notes;
   int code = kExitFailure;
-  const Status config_status = BuildConfig(a, &config, &notes, &code);
+  // Live traffic carries no recording metadata: the engine defaults, then the run's settings.
+  const Status config_status = ApplyRunSettings(a, &config, &notes, &code);
   if (!config_status.ok()) return Fail(config_status.message(), code);
   for (const std::string& n : notes) std::fprintf(stderr, "sextant run --live: note: %s\n", n.c_str());
   LiveState s;

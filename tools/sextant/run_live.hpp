@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sextant/command.hpp"
+#include "sextant/odometry.hpp"
 
 namespace sextant::tools {
 
@@ -48,6 +49,11 @@ struct LiveRunArgs {
 
 /// Declares the live-only options on `run`'s app.
 void AddLiveRunOptions(CLI::App& app, LiveRunArgs* live);
+
+/// Applies --config, then every --set, then --threads and --lidar-only onto `config` and validates
+/// it (offline runs apply the recording's metadata first). On failure `*code` is the exit code:
+/// usage for a bad --set, failure otherwise; unknown config-file keys are added to `notes`.
+Status ApplyRunSettings(const RunCommonArgs& a, OdometryConfig* config, std::vector<std::string>* notes, int* code);
 
 /// Runs live until Ctrl-C / SIGTERM / --duration; exit codes as `run`.
 int RunLive(const RunCommonArgs& common, const LiveRunArgs& live, const GlobalOptions& g);

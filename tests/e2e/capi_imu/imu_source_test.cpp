@@ -3,7 +3,6 @@
 // the reader thread's callback, checking order, counters and the start/stop rules.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <cstdio>
@@ -16,36 +15,15 @@
 #include "support/command_lines.hpp"
 #include "unit/imu/frames.hpp"
 #include "unit/imu/pty.hpp"
+#include "unit/imu/xsens_device_simulator.hpp"
 
 namespace sextant {
 namespace {
 
-// Writes Xsens frames at about 1 kHz (counter i, accel x = i) until `stop`.
-class DeviceSimulator {
- public:
-  explicit DeviceSimulator(const imu_test::Pty& pty) : thread_([this, &pty] { Run(pty); }) {}
-  ~DeviceSimulator() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  void Run(const imu_test::Pty& pty) {
-    const float gyr[3] = {0.25F, -0.5F, 1.0F};
-    for (int i = 0; !stop_ && i < 60000; ++i) {
-      const float acc[3] = {static_cast<float>(i), 0.0F, 9.81F};
-      pty.Write(imu_test::XsensImuFrame(static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(i) * 10U, acc, gyr));
-      std::this_thread::sleep_for(std::chrono::microseconds(1000));
-    }
-  }
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
-
 TEST(CApiImuSource, CProgramReadsASimulatedXsensByPollAndByCallback) {
   imu_test::Pty pty;
   ASSERT_GE(pty.master, 0);
-  DeviceSimulator device(pty);
+  imu_test::XsensDeviceSimulator device(pty);
   const std::string spec = "'serial:" + pty.slave + "?protocol=xsens&baud=921600'";
   const testing::CommandLines run = testing::RunCommandLines(std::string(SEXTANT_IMU_SOURCE_C) + " " + spec);
   ASSERT_EQ(run.exit_code, 0) << "see the FAILED lines on stderr";
@@ -62,7 +40,7 @@ TEST(CApiImuSource, CProgramReadsASimulatedXsensByPollAndByCallback) {
 TEST(CApiImuSource, ExampleImuPrintPrintsTheSamples) {
   imu_test::Pty pty;
   ASSERT_GE(pty.master, 0);
-  DeviceSimulator device(pty);
+  imu_test::XsensDeviceSimulator device(pty);
   const std::string spec = "'serial:" + pty.slave + "?protocol=xsens&baud=921600'";
   const testing::CommandLines run =
       testing::RunCommandLines(std::string(SEXTANT_EXAMPLE_IMU_PRINT) + " " + spec + " 120 2>/dev/null");
@@ -130,7 +108,7 @@ TEST(CApiImuSource, AnUnplugWhileStartedIsCountedNotAnError) {
   ASSERT_EQ(sextant_imu_source_open(spec.c_str(), nullptr, &source), SEXTANT_OK) << sextant_last_error_message();
   Received received;
   {
-    DeviceSimulator device(*pty);
+    imu_test::XsensDeviceSimulator device(*pty);
     ASSERT_EQ(sextant_imu_source_start(source, CountSample, &received), SEXTANT_OK);
     for (int i = 0; i < 500 && Counter(source, "delivered") < 50; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

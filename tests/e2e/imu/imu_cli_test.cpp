@@ -3,7 +3,6 @@
 // the device's frames, in order, each once.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,31 +14,10 @@
 #include "support/command_lines.hpp"
 #include "unit/imu/frames.hpp"
 #include "unit/imu/pty.hpp"
+#include "unit/imu/xsens_device_simulator.hpp"
 
 namespace sextant {
 namespace {
-
-// Writes Xsens frames at about 1 kHz (counter i, accel x = i) until `stop`.
-class DeviceSimulator {
- public:
-  explicit DeviceSimulator(const imu_test::Pty& pty) : thread_([this, &pty] { Run(pty); }) {}
-  ~DeviceSimulator() {
-    stop_ = true;
-    thread_.join();
-  }
-
- private:
-  void Run(const imu_test::Pty& pty) {
-    const float gyr[3] = {0.25F, -0.5F, 1.0F};
-    for (int i = 0; !stop_ && i < 60000; ++i) {
-      const float acc[3] = {static_cast<float>(i), 0.0F, 9.81F};
-      pty.Write(imu_test::XsensImuFrame(static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(i) * 10U, acc, gyr));
-      std::this_thread::sleep_for(std::chrono::microseconds(1000));
-    }
-  }
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
-};
 
 std::vector<std::string> RunLines(const std::string& command) { return testing::RunCommandLines(command).lines; }
 
@@ -81,7 +59,7 @@ std::string Source(const imu_test::Pty& pty) { return "'serial:" + pty.slave + "
 TEST(ImuCli, PrintsTheDevicesSamples) {
   imu_test::Pty pty;
   ASSERT_GE(pty.master, 0);
-  DeviceSimulator device(pty);
+  imu_test::XsensDeviceSimulator device(pty);
   const auto lines = RunLines(std::string(SEXTANT_CLI) + " imu " + Source(pty) + " --count 200 2>/dev/null");
   ASSERT_EQ(lines.size(), 201u);
   ExpectConsecutiveSamples(lines, 200);
@@ -93,7 +71,7 @@ TEST(ImuCli, RecordsTheDevicesSamples) {
   const std::string rec = std::string(SEXTANT_TEST_OUTPUT_DIR) + "/imu_record.pcap";
   std::filesystem::remove(rec);
   {
-    DeviceSimulator device(pty);
+    imu_test::XsensDeviceSimulator device(pty);
     const auto out = RunLines(std::string(SEXTANT_CLI) + " record -o " + rec + " --imu " + Source(pty) +
                               " --duration 1.5 2>&1");
     bool summary = false;

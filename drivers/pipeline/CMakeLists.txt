@@ -4,6 +4,7 @@ target_sources(sextant_drivers PRIVATE
   capture_setup.cpp
   capture_source.cpp
   imu_record_stream.cpp
+  lidar_selection.cpp
   lidar_stream.cpp
   lidar_stream_livox.cpp
   lidar_stream_velodyne.cpp)

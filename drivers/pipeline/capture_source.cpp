@@ -10,6 +10,7 @@
 #include "capture_metadata.hpp"
 #include "capture_setup.hpp"
 #include "imu_record_stream.hpp"
+#include "lidar_selection.hpp"
 #include "lidar_stream.hpp"
 #include "named_counter.hpp"
 #include "sextant/drivers/demux.hpp"
@@ -25,20 +26,6 @@ constexpr std::size_t kMaxNotes = 32;
 
 bool IsLidar(StreamKind k) {
   return k == StreamKind::kVelodyneData || k == StreamKind::kLivoxSdk1 || k == StreamKind::kLivoxSdk2;
-}
-
-std::string StreamId(const Packet& p) {
-  return p.source.AddressString() + ":" + std::to_string(p.destination.port);
-}
-
-// The address part of "address:port" (IPv6 "[a::b]:port" loses its brackets).
-std::string AddressOf(const std::string& id) {
-  const std::size_t colon = id.rfind(':');
-  std::string address = colon == std::string::npos ? id : id.substr(0, colon);
-  if (address.size() > 1 && address.front() == '[' && address.back() == ']') {
-    address = address.substr(1, address.size() - 2);
-  }
-  return address;
 }
 
 /// Counts kept by the source itself (decoders keep their own).
@@ -104,11 +91,8 @@ class CaptureSourceImpl final : public CaptureSource {
   std::deque<CaptureEvent> pending_;
   std::unique_ptr<pipeline::LidarStream> lidar_;
   std::optional<pipeline::ImuRecordStream> imu_records_;
-  bool lidar_selected_ = false;
+  pipeline::LidarSelection lidar_selection_;
   bool unselected_seen_ = false;          // the read-ahead met a LiDAR stream it did not choose
-  StreamKind lidar_kind_ = StreamKind::kUnknown;
-  Endpoint lidar_address_;                // the chosen device (port ignored for Livox)
-  std::uint16_t lidar_port_ = 0;
   Status fatal_;                          // a setup error found after Open
   Status end_status_;                     // kEndOfStream or the reader's error, once done
   bool done_ = false;
@@ -141,17 +125,17 @@ Status CaptureSourceImpl::Start() {
   }
   Settle();
   for (const Held& held : lookahead_) {
-    if (lidar_selected_) break;
+    if (lidar_selection_.selected()) break;
     if (IsLidar(held.kind)) SelectsLidar(held.packet, held.kind);
   }
-  if (lidar_selected_) return OpenLidar(lidar_kind_, lidar_port_);
+  if (lidar_selection_.selected()) return OpenLidar(lidar_selection_.kind(), lidar_selection_.port());
   return Status::Ok();
 }
 
 // Fixes what the rest of the capture cannot change: the clock, the IMU record decoder, the
 // engine settings from the metadata.
 void CaptureSourceImpl::Settle() {
-  if (!lidar_selected_ && unselected_seen_ && options_.lidar_stream.empty() && !meta_.lidar_stream.empty()) {
+  if (!lidar_selection_.selected() && unselected_seen_ && options_.lidar_stream.empty() && !meta_.lidar_stream.empty()) {
     Note("metadata LiDAR stream " + meta_.lidar_stream + " not seen in the first packets: using the first LiDAR stream");
     meta_.lidar_stream.clear();
   }
@@ -196,27 +180,8 @@ pipeline::ModelChoice CaptureSourceImpl::EffectiveChoice() {
 }
 
 bool CaptureSourceImpl::SelectsLidar(const Packet& p, StreamKind kind) {
-  const bool livox = kind == StreamKind::kLivoxSdk1 || kind == StreamKind::kLivoxSdk2;
-  if (lidar_selected_) {
-    const bool same_family = livox == (lidar_kind_ != StreamKind::kVelodyneData);
-    const bool same_address = p.source.is_ipv6 == lidar_address_.is_ipv6 &&
-                              p.source.address == lidar_address_.address;
-    return same_family && same_address && (livox || p.destination.port == lidar_port_);
-  }
   const std::string& wanted = !options_.lidar_stream.empty() ? options_.lidar_stream : meta_.lidar_stream;
-  if (!wanted.empty()) {
-    const bool match = livox ? p.source.AddressString() == AddressOf(wanted) : StreamId(p) == wanted;
-    if (!match) return false;
-  } else if (!pipeline::StreamFitsModel(kind, EffectiveChoice())) {
-    return false;
-  }
-  lidar_selected_ = true;
-  lidar_kind_ = kind;
-  lidar_address_ = p.source;
-  lidar_port_ = p.destination.port;
-  info_.lidar = livox ? CaptureLidarKind::kLivox : CaptureLidarKind::kVelodyne;
-  info_.lidar_stream = livox && !wanted.empty() ? wanted : StreamId(p);
-  return true;
+  return lidar_selection_.Selects(p, kind, wanted, EffectiveChoice(), &info_);
 }
 
 Status CaptureSourceImpl::OpenLidar(StreamKind kind, std::uint16_t port) {

@@ -11,19 +11,6 @@ namespace {
 
 constexpr std::size_t kMaxNotes = 32;
 
-std::string StreamId(const Packet& p) {
-  return p.source.AddressString() + ":" + std::to_string(p.destination.port);
-}
-
-std::string AddressOf(const std::string& id) {
-  const std::size_t colon = id.rfind(':');
-  std::string address = colon == std::string::npos ? id : id.substr(0, colon);
-  if (address.size() > 1 && address.front() == '[' && address.back() == ']') {
-    address = address.substr(1, address.size() - 2);
-  }
-  return address;
-}
-
 CaptureTimeSource Resolved(CaptureTimeSource t) {
   return t == CaptureTimeSource::kAuto ? CaptureTimeSource::kCapture : t;
 }
@@ -65,27 +52,7 @@ void LiveDecoder::Add(const Packet& p, std::vector<TimedEvent>* out) {
 }
 
 bool LiveDecoder::SelectsLidar(const Packet& p, StreamKind kind) {
-  const bool livox = kind == StreamKind::kLivoxSdk1 || kind == StreamKind::kLivoxSdk2;
-  if (lidar_selected_) {
-    const bool same_family = livox == (lidar_kind_ != StreamKind::kVelodyneData);
-    const bool same_address = p.source.is_ipv6 == lidar_address_.is_ipv6 &&
-                              p.source.address == lidar_address_.address;
-    return same_family && same_address && (livox || p.destination.port == lidar_port_);
-  }
-  const std::string& wanted = options_.lidar_stream;
-  if (!wanted.empty()) {
-    const bool match = livox ? p.source.AddressString() == AddressOf(wanted) : StreamId(p) == wanted;
-    if (!match) return false;
-  } else if (!StreamFitsModel(kind, choice_)) {
-    return false;
-  }
-  lidar_selected_ = true;
-  lidar_kind_ = kind;
-  lidar_address_ = p.source;
-  lidar_port_ = p.destination.port;
-  info_.lidar = livox ? CaptureLidarKind::kLivox : CaptureLidarKind::kVelodyne;
-  info_.lidar_stream = livox && !wanted.empty() ? wanted : StreamId(p);
-  return true;
+  return lidar_selection_.Selects(p, kind, options_.lidar_stream, choice_, &info_);
 }
 
 void LiveDecoder::HandleLidar(const Packet& p, StreamKind kind, std::vector<TimedEvent>* out) {

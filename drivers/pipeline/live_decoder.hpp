@@ -12,6 +12,7 @@
 
 #include "capture_setup.hpp"
 #include "imu_record_stream.hpp"
+#include "lidar_selection.hpp"
 #include "lidar_stream.hpp"
 #include "named_counter.hpp"
 #include "sextant/drivers/capture_source.hpp"
@@ -58,11 +59,8 @@ class LiveDecoder {
   ImuRecordStream imu_records_;
   std::unique_ptr<LidarStream> lidar_;
   Status lidar_error_;                 // the LiDAR decoder could not be set up (reported once)
-  bool lidar_selected_ = false;
+  LidarSelection lidar_selection_;
   bool last_was_lidar_ = false;
-  StreamKind lidar_kind_ = StreamKind::kUnknown;
-  Endpoint lidar_address_;
-  std::uint16_t lidar_port_ = 0;
   std::uint64_t packets_ = 0, metadata_ = 0, unclaimed_ = 0, other_lidar_ = 0, position_ = 0;
   std::uint64_t imu_ignored_ = 0, lidar_rejected_ = 0, scans_ = 0, imu_samples_ = 0;
   std::vector<Scan> scans_buffer_;

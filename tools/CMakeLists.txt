@@ -16,7 +16,9 @@ target_link_libraries(sextant_sim PUBLIC sextant::drivers sextant::sdk Eigen3::E
 
 add_executable(sextant_cli ${_cli_sources})
 set_target_properties(sextant_cli PROPERTIES OUTPUT_NAME sextant)
-target_include_directories(sextant_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# ${PROJECT_SOURCE_DIR}/drivers: the library's internal pipeline/live_imu_reader.hpp, the one IMU
+# reading thread (`record --imu` and `imu` use it as the live pipeline does).
+target_include_directories(sextant_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/drivers)
 target_link_libraries(sextant_cli PRIVATE sextant_tool_support sextant_sim sextant::drivers sextant::sdk
                                           CLI11::CLI11 sextant_warnings)
 install(TARGETS sextant_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -17,6 +17,8 @@ TimeNs ClockNs(clockid_t clock) {
 
 }  // namespace
 
+TimeNs MonotonicToRealtimeOffset() { return ClockNs(CLOCK_REALTIME) - ClockNs(CLOCK_MONOTONIC); }
+
 Result<std::unique_ptr<LiveImuReader>> LiveImuReader::Start(const std::string& spec, std::uint32_t stream_id,
                                                             Logger logger) {
   ImuSourceOptions options;
@@ -31,7 +33,8 @@ Result<std::unique_ptr<LiveImuReader>> LiveImuReader::Start(const std::string& s
 LiveImuReader::LiveImuReader(std::unique_ptr<ImuSource> source, std::uint32_t stream_id)
     : source_(std::move(source)),
       stream_id_(stream_id),
-      clock_offset_(ClockNs(CLOCK_REALTIME) - ClockNs(CLOCK_MONOTONIC)) {}
+      description_(source_->description()),
+      clock_offset_(MonotonicToRealtimeOffset()) {}
 
 LiveImuReader::~LiveImuReader() { (void)Stop(); }
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "common/imu_recording.hpp"
+#include "pipeline/live_imu_reader.hpp"  // MonotonicToRealtimeOffset
 #include "sextant/command.hpp"
 #include "sextant/drivers/imu_source.hpp"
 
@@ -64,7 +64,7 @@ int RunImu(const ImuArgs& a) {
   drivers::ImuSource& source = **opened;
   std::signal(SIGINT, OnImuSignal);
   std::signal(SIGTERM, OnImuSignal);
-  const TimeNs offset = MonotonicToRealtimeOffset();
+  const TimeNs offset = drivers::pipeline::MonotonicToRealtimeOffset();
   std::printf("t_ns,gx,gy,gz,ax,ay,az\n");
   std::vector<ImuSample> samples;
   std::uint64_t printed = 0;

@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/imu_recording.hpp"
+#include "pipeline/live_imu_reader.hpp"  // the library's IMU reading thread
 #include "sextant/command.hpp"
 #include "sextant/drivers/live_capture.hpp"
 #include "sextant/drivers/pcap_writer.hpp"
@@ -65,7 +65,7 @@ struct Recorder {
   std::unique_ptr<drivers::PcapWriter> writer;
   std::vector<std::unique_ptr<drivers::UdpReceiver>> receivers;
   std::unique_ptr<drivers::LiveCapture> live;
-  std::vector<std::unique_ptr<ImuRecordingThread>> imus;
+  std::vector<std::unique_ptr<drivers::pipeline::LiveImuReader>> imus;
   std::map<std::pair<drivers::Endpoint, drivers::Endpoint>, StreamCount> streams;
   StreamCount live_count;
   Status error;
@@ -106,7 +106,7 @@ Result<drivers::MetadataRecord> BuildMetadata(const RecordArgs& args) {
 Status OpenImuSources(const RecordArgs& args, Recorder* r) {
   for (const auto& spec : args.imu) {
     const auto id = static_cast<std::uint32_t>(r->imus.size());
-    auto imu = ImuRecordingThread::Start(spec, id, Logger(StderrLogSink(), LogLevel::kWarn));
+    auto imu = drivers::pipeline::LiveImuReader::Start(spec, id, Logger(StderrLogSink(), LogLevel::kWarn));
     if (!imu) return Status(imu.status().code(), "--imu '" + spec + "': " + imu.status().message());
     r->imus.push_back(std::move(*imu));
   }

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "capture_metadata.hpp"
+#include "capture_notes.hpp"
 #include "capture_setup.hpp"
 #include "imu_record_stream.hpp"
 #include "lidar_selection.hpp"
@@ -21,8 +22,6 @@ namespace {
 
 using pipeline::NamedCounter;
 using pipeline::NamedCounters;
-
-constexpr std::size_t kMaxNotes = 32;
 
 bool IsLidar(StreamKind k) {
   return k == StreamKind::kVelodyneData || k == StreamKind::kLivoxSdk1 || k == StreamKind::kLivoxSdk2;
@@ -292,8 +291,7 @@ Status CaptureSourceImpl::Next(CaptureEvent* event) {
 }
 
 void CaptureSourceImpl::Note(std::string note) {
-  if (info_.notes.size() < kMaxNotes) info_.notes.push_back(std::move(note));
-  if (info_.notes.size() == kMaxNotes) info_.notes.back() = "(further notes suppressed; see counters)";
+  pipeline::AddCaptureNote(&info_.notes, std::move(note));
 }
 
 NamedCounters CaptureSourceImpl::All() const {

@@ -6,10 +6,10 @@
 
 #include <utility>
 
+#include "capture_notes.hpp"
+
 namespace sextant::drivers::pipeline {
 namespace {
-
-constexpr std::size_t kMaxNotes = 32;
 
 CaptureTimeSource Resolved(CaptureTimeSource t) {
   return t == CaptureTimeSource::kAuto ? CaptureTimeSource::kCapture : t;
@@ -127,8 +127,7 @@ void LiveDecoder::Flush(TimeNs now, std::vector<TimedEvent>* out) {
 }
 
 void LiveDecoder::Note(std::string note) {
-  if (info_.notes.size() < kMaxNotes) info_.notes.push_back(std::move(note));
-  if (info_.notes.size() == kMaxNotes) info_.notes.back() = "(further notes suppressed; see counters)";
+  AddCaptureNote(&info_.notes, std::move(note));
 }
 
 std::vector<CaptureCounter> LiveDecoder::Counters(bool discards_only) const {

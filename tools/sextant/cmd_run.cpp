@@ -31,22 +31,8 @@ using drivers::CaptureEvent;
 using drivers::CaptureSource;
 
 struct RunArgs {
-  std::string capture;
-  std::string config;
-  std::vector<std::string> sets;
-  std::string trajectory;
-  std::string imu_trajectory;
-  std::string map;
-  std::string png;
-  std::string health;
-  int threads = 0;  // 0: the config's
-  bool lidar_only = false;
-  std::string model;
-  std::string calibration;
-  std::string lidar_stream;
-  std::string time_source = "auto";
-  double map_voxel = 0.1;
-  bool quiet = false;
+  std::string capture;    // the capture to replay (offline)
+  RunCommonArgs common;   // the options offline and live runs share (run_live.hpp)
   bool live = false;      // --live: sensors instead of a capture (run_live.cpp)
   LiveRunArgs live_args;  // the options only a live run has
 };
@@ -77,7 +63,7 @@ struct RunState {
   std::uint64_t first_scans = 0;    // results that only seeded the map
 };
 
-drivers::CaptureSourceOptions SourceOptions(const RunArgs& a) {
+drivers::CaptureSourceOptions SourceOptions(const RunCommonArgs& a) {
   drivers::CaptureSourceOptions o;
   o.sensor_model = a.model;
   o.calibration_path = a.calibration;
@@ -199,7 +185,7 @@ std::string WhyNoTrajectory(const RunState& s, const CaptureSource& source) {
   return "the engine produced no pose";
 }
 
-Status WriteOutputs(const RunArgs& a, RunState* s) {
+Status WriteOutputs(const RunCommonArgs& a, RunState* s) {
   return WriteRunOutputs({a.trajectory, a.imu_trajectory, a.map, a.png}, s->trajectory, s->imu_trajectory,
                          s->map ? &*s->map : nullptr, &s->health);
 }
@@ -229,39 +215,35 @@ std::uint64_t PlainFileBytes(const std::string& path) {
   return ec || compressed ? 0 : static_cast<std::uint64_t>(size);  // .zst: no total known
 }
 
-RunCommonArgs Common(const RunArgs& a) {
-  return {a.config, a.sets, a.trajectory, a.imu_trajectory, a.map, a.png, a.health, a.threads,
-          a.lidar_only, a.model, a.calibration, a.lidar_stream, a.time_source, a.map_voxel, a.quiet};
-}
-
 int Run(const RunArgs& a, const GlobalOptions& g) {
   if (a.live && !a.capture.empty()) return Fail("give a capture or --live, not both", kExitUsage);
-  if (a.live) return RunLive(Common(a), a.live_args, g);
+  if (a.live) return RunLive(a.common, a.live_args, g);
   if (a.capture.empty()) return Fail("a capture is required (or --live with sensor sources)", kExitUsage);
+  const RunCommonArgs& c = a.common;
   const Clock::time_point start = Clock::now();
-  Result<std::unique_ptr<CaptureSource>> source = CaptureSource::Open(a.capture, SourceOptions(a));
+  Result<std::unique_ptr<CaptureSource>> source = CaptureSource::Open(a.capture, SourceOptions(c));
   if (!source) return Fail(source.status().ToString());
   OdometryConfig config;
   std::vector<std::string> notes;
   int code = kExitFailure;
-  const Status config_status = BuildConfig(Common(a), (*source)->info(), &config, &notes, &code);
+  const Status config_status = BuildConfig(c, (*source)->info(), &config, &notes, &code);
   if (!config_status.ok()) return Fail(config_status.message(), code);
   RunState s;
   Result<std::unique_ptr<Odometry>> odometry = Odometry::Create(config, Logger({}, g.log_level));
   if (!odometry) return Fail(odometry.status().ToString());
   s.odometry = std::move(*odometry);
-  if (!a.map.empty() || !a.png.empty()) s.map.emplace(a.map_voxel);
-  if (!a.health.empty()) {
-    Result<HealthCsvWriter> health = HealthCsvWriter::Open(a.health);
+  if (!c.map.empty() || !c.png.empty()) s.map.emplace(c.map_voxel);
+  if (!c.health.empty()) {
+    Result<HealthCsvWriter> health = HealthCsvWriter::Open(c.health);
     if (!health) return Fail(health.status().ToString());
     s.health.emplace(std::move(*health));
   }
-  if (!a.quiet) PrintInfo((*source)->info(), config);
-  const Status replay = Replay(source->get(), &s, a.quiet, PlainFileBytes(a.capture));
+  if (!c.quiet) PrintInfo((*source)->info(), config);
+  const Status replay = Replay(source->get(), &s, c.quiet, PlainFileBytes(a.capture));
   for (const std::string& n : notes) std::fprintf(stderr, "sextant run: note: %s\n", n.c_str());
   for (const std::string& n : (*source)->info().notes) std::fprintf(stderr, "sextant run: note: %s\n", n.c_str());
   PrintSummary(s, **source, MsSince(start) / 1000.0);
-  const Status written = WriteOutputs(a, &s);
+  const Status written = WriteOutputs(c, &s);
   if (!written.ok()) return Fail(written.ToString());
   if (!replay.ok()) return Fail(replay.ToString());
   const std::string why = WhyNoTrajectory(s, **source);
@@ -273,23 +255,24 @@ void AddOptions(CLI::App& app, RunArgs* a) {
   app.add_option("capture", a->capture, "pcap, pcapng or .zst capture (a Sextant recording or raw sensor traffic)");
   app.add_flag("--live", a->live, "Run on live sensors (--udp, --interface, --imu) instead of a capture");
   AddLiveRunOptions(app, &a->live_args);
-  app.add_option("--config", a->config, "Engine settings, YAML (FAST-LIO's key names; docs/run.md)");
-  app.add_option("--set", a->sets, "KEY=VALUE engine setting; overrides --config (repeatable)");
-  app.add_option("--trajectory", a->trajectory, "Write the pose at every scan end (TUM)");
-  app.add_option("--imu-trajectory", a->imu_trajectory, "Write the IMU-rate pose (TUM)");
-  app.add_option("--map", a->map, "Write the map (PLY): the deskewed scans in the world, voxel-downsampled");
-  app.add_option("--png", a->png, "Write a top view of the map coloured by height with the trajectory");
-  app.add_option("--health", a->health, "Write one CSV row per scan with every ScanResult field");
-  app.add_option("--threads", a->threads, "Matching threads (results do not depend on it)")->check(CLI::Range(1, 256));
-  app.add_flag("--lidar-only", a->lidar_only, "Ignore the IMU: a constant-velocity prior instead (the engine key lidar_only)");
-  app.add_option("--model", a->model, "LiDAR model (default: the metadata's, else detected)");
-  app.add_option("--calibration", a->calibration, "Velodyne calibration (VeloView XML or nebula YAML)");
-  app.add_option("--lidar-stream", a->lidar_stream, "LiDAR stream ADDRESS:PORT (default: the first)");
-  app.add_option("--time-source", a->time_source, "auto (metadata, else capture), capture or device")
+  RunCommonArgs& c = a->common;
+  app.add_option("--config", c.config, "Engine settings, YAML (FAST-LIO's key names; docs/run.md)");
+  app.add_option("--set", c.sets, "KEY=VALUE engine setting; overrides --config (repeatable)");
+  app.add_option("--trajectory", c.trajectory, "Write the pose at every scan end (TUM)");
+  app.add_option("--imu-trajectory", c.imu_trajectory, "Write the IMU-rate pose (TUM)");
+  app.add_option("--map", c.map, "Write the map (PLY): the deskewed scans in the world, voxel-downsampled");
+  app.add_option("--png", c.png, "Write a top view of the map coloured by height with the trajectory");
+  app.add_option("--health", c.health, "Write one CSV row per scan with every ScanResult field");
+  app.add_option("--threads", c.threads, "Matching threads (results do not depend on it)")->check(CLI::Range(1, 256));
+  app.add_flag("--lidar-only", c.lidar_only, "Ignore the IMU: a constant-velocity prior instead (the engine key lidar_only)");
+  app.add_option("--model", c.model, "LiDAR model (default: the metadata's, else detected)");
+  app.add_option("--calibration", c.calibration, "Velodyne calibration (VeloView XML or nebula YAML)");
+  app.add_option("--lidar-stream", c.lidar_stream, "LiDAR stream ADDRESS:PORT (default: the first)");
+  app.add_option("--time-source", c.time_source, "auto (metadata, else capture), capture or device")
       ->check(CLI::IsMember({"auto", "capture", "device"}))->capture_default_str();
-  app.add_option("--map-voxel", a->map_voxel, "Voxel edge of --map and --png (m)")
+  app.add_option("--map-voxel", c.map_voxel, "Voxel edge of --map and --png (m)")
       ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_flag("-q,--quiet", a->quiet, "No progress bar and no header lines");
+  app.add_flag("-q,--quiet", c.quiet, "No progress bar and no header lines");
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
     StateVector htz;
     Information(batch, options.default_variance, &hth, &htz);
     report.information_eigenvalues = PoseInformationEigenvalues(hth);
-    report.degeneracy = AnalyzeDegeneracy(hth, options.degeneracy_ratio);
+    report.degeneracy = AnalyzeDegeneracy(hth, options.degeneracy_ratio, options.degeneracy_lever_arms);
     if (options.degeneracy_remap) ProjectOntoConstrained(report.degeneracy, &hth, &htz);
     const StateVector delta = BoxMinus(iterate, prior);
     const StateMatrix j_inv = InverseIterateJacobian(delta);

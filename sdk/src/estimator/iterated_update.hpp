@@ -35,6 +35,9 @@ struct IteratedUpdateOptions {
   int min_measurements = 3;           ///< fewer usable measurements: no update, reported
   double degeneracy_ratio = 0.0;      ///< see AnalyzeDegeneracy (0 = nothing flagged)
   bool degeneracy_remap = false;      ///< project the information onto the constrained subspace
+  /// The scan's lever-arm matrix for the rotation block's degeneracy (LeverArmMatrix); identity
+  /// compares raw rotation eigenvalues.
+  Eigen::Matrix3d degeneracy_lever_arms = Eigen::Matrix3d::Identity();
 };
 
 /// What the update did.

@@ -55,6 +55,70 @@ TEST(Degeneracy, CorridorFlagsItsAxisOnly) {
   EXPECT_TRUE(d.any());
 }
 
+// A long corridor seen to ±40 m (walls y = ±1.2, floor z = 0, ceiling z = 2.8) and the same
+// length of a round bore of radius 2 (normals radial): the points and their information.
+struct Section {
+  std::vector<Eigen::Vector3d> points;
+  StateMatrix information;
+};
+Section LongSection(bool round) {
+  std::vector<Eigen::Vector3d> points, normals;
+  for (int i = -40; i <= 40; ++i) {
+    for (int j = 0; j < 24; ++j) {
+      if (round) {
+        const double a = 2.0 * 3.14159265358979 * j / 24.0;
+        points.emplace_back(i, 2.0 * std::cos(a), 2.0 * std::sin(a));
+        normals.emplace_back(0.0, -std::cos(a), -std::sin(a));
+      } else {
+        const double t = 0.1 * (j % 6);
+        const Eigen::Vector3d p[4] = {{0.0, 1.2, 0.3 + 4 * t}, {0.0, -1.2, 0.3 + 4 * t}, {0.0, -1.0 + 4 * t, 0.0}, {0.0, -1.0 + 4 * t, 2.8}};
+        const Eigen::Vector3d n[4] = {{0, -1, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -1}};
+        points.push_back(p[j / 6] + Eigen::Vector3d(i, 0, -1.4));  // sensor at mid height
+        normals.push_back(n[j / 6]);
+      }
+    }
+  }
+  return {points, InformationOf(PlaneRows(points, normals))};
+}
+
+// Roll in a box corridor: pitch and yaw see lever arms of tens of metres, roll about a metre, so
+// the raw rotation block puts roll far below the others; relative to the lever arms it is as
+// well held as pitch. A round bore leaves roll free, and the normalised test says so.
+TEST(Degeneracy, RollInALongCorridorIsConstrainedButNotInARoundBore) {
+  const Section box = LongSection(false);
+  const Degeneracy raw = AnalyzeDegeneracy(box.information, 0.05);
+  ASSERT_EQ(raw.rotation.degenerate, 1) << "raw eigenvalues rank roll below 5 % of yaw";
+  EXPECT_NEAR(std::fabs(raw.rotation.axes.col(0).x()), 1.0, 1e-6);
+  const Eigen::Matrix3d m = LeverArmMatrix(box.points, NavState(), 0.001);
+  const Degeneracy d = AnalyzeDegeneracy(box.information, 0.05, m);
+  EXPECT_EQ(d.rotation.degenerate, 0);
+  EXPECT_GT(d.rotation.eigenvalues(0), 0.1) << "roll gets a real share of its achievable information";
+  EXPECT_LE(d.rotation.eigenvalues(2), 1.0 + 1e-9);
+  EXPECT_EQ(d.position.degenerate, 1);  // the position block is unchanged: the axis is free
+  EXPECT_NEAR(std::fabs(d.position.axes.col(0).x()), 1.0, 1e-9);
+
+  const Section bore = LongSection(true);
+  const Degeneracy b = AnalyzeDegeneracy(bore.information, 0.05, LeverArmMatrix(bore.points, NavState(), 0.001));
+  ASSERT_EQ(b.rotation.degenerate, 1);
+  EXPECT_NEAR(std::fabs(b.rotation.axes.col(0).x()), 1.0, 1e-6) << "the bore's roll";
+  EXPECT_LT(b.rotation.eigenvalues(0), 1e-9);
+}
+
+// The oblique projector of the normalised rotation block removes exactly the free rotation.
+TEST(Degeneracy, ProjectionRemovesTheBoresRoll) {
+  const Section bore = LongSection(true);
+  StateMatrix info = bore.information;
+  info(kRot, kRot) += 1.0;  // a weak roll constraint
+  const Degeneracy d = AnalyzeDegeneracy(info, 0.05, LeverArmMatrix(bore.points, NavState(), 0.001));
+  ASSERT_EQ(d.rotation.degenerate, 1);
+  StateVector gradient = StateVector::Ones();
+  const StateMatrix before = info;
+  ProjectOntoConstrained(d, &info, &gradient);
+  EXPECT_NEAR(info.row(kRot).norm(), 0.0, 1e-6 * before.norm());
+  EXPECT_NEAR(gradient(kRot), 0.0, 1e-9);
+  EXPECT_NEAR(info(kRot + 1, kRot + 1), before(kRot + 1, kRot + 1), 1e-6 * before(kRot + 1, kRot + 1));
+}
+
 TEST(Degeneracy, ClosedRoomIsConstrained) {
   MeasurementBatch corridor = Corridor();
   std::vector<Eigen::Vector3d> points, normals;

@@ -57,6 +57,7 @@ constexpr DoubleField kDoubles[] = {
     {"min_match_ratio", &OdometryConfig::min_match_ratio},
     {"stability_kappa", &OdometryConfig::stability_kappa},
     {"degeneracy_ratio", &OdometryConfig::degeneracy_ratio},
+    {"ground_weight", &OdometryConfig::ground_weight},
 };
 constexpr IntField kInts[] = {
     {"point_filter_num", &OdometryConfig::point_filter_num},

@@ -72,12 +72,18 @@ struct OdometryConfig {
   /// stable matches, w_u = 1 − w_s).
   bool stability_weighting = false;
   double stability_kappa = 5.0;       ///< m: κ of the window W(r) (its midpoint range)
-  /// A pose direction is degenerate when its eigenvalue of HᵀR⁻¹H (position or rotation 3×3
-  /// block) is below this fraction of the block's largest; 0 = never flagged.
+  /// A pose direction is degenerate when its eigenvalue of HᵀR⁻¹H (position 3×3 block; rotation
+  /// block relative to the points' lever arms) is below this fraction of the block's largest;
+  /// 0 = never flagged.
   double degeneracy_ratio = 0.05;
   /// Keep the IMU prediction along degenerate directions: the update's information is projected
   /// onto the constrained subspace (solution remapping).
   bool degeneracy_remap = false;
+  /// Ground vehicles: weight of the residuals of ground points (labelled by the range-image
+  /// segmentation, which then runs even with range_image_filter off, dropping nothing) in R:
+  /// R_j = laser_point_cov / ground_weight, so > 1 holds roll, pitch and height to the ground
+  /// more firmly. 1 = off (no segmentation for it). Spinning LiDARs only (>= 8 rings).
+  double ground_weight = 1.0;
 };
 
 /// Sets one OdometryConfig field by its name (e.g. "filter_size_surf", "extrinsic_T" as
@@ -138,9 +144,11 @@ struct ScanResult {
   std::uint32_t points_ground = 0;  ///< labelled ground by range_image_filter (kept)
   bool segmentation_skipped = false;  ///< range_image_filter on but the scan has < 8 rings (Livox)
   std::uint32_t stable_matches = 0;   ///< stability_weighting: matches whose neighbourhood is stable
-  /// Degeneracy at the last iterate: ascending eigenvalues of the position (m⁻²) and rotation
-  /// (rad⁻²) 3×3 blocks of HᵀR⁻¹H with their unit axes in the world frame; the first
-  /// degenerate_* of each are below degeneracy_ratio × the block's largest (unconstrained).
+  /// Degeneracy at the last iterate: ascending eigenvalues of the position 3×3 block of HᵀR⁻¹H
+  /// (m⁻²) and of the rotation block relative to the points' lever arms (0..1: the share of the
+  /// information ideal normals would give about that rotation; docs/robustness.md), with their
+  /// unit axes in the world frame; the first degenerate_* of each are below degeneracy_ratio ×
+  /// the block's largest (unconstrained).
   std::array<double, 3> position_eigenvalues{};
   std::array<Vec3, 3> position_axes{};
   std::array<double, 3> rotation_eigenvalues{};

@@ -126,7 +126,9 @@ class OdometryImpl final : public Odometry {
   void Recover(TimeNs t_end, const std::string& reason, ScanResult* result);
   void Restart(TimeNs t_end);
   NavState CarryGoodState(TimeNs t_end) const;
-  void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result);
+  void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result,
+                 std::vector<std::uint8_t>* ground);
+  bool GroundWeighted() const { return config_.ground_weight != 1.0; }
   std::vector<std::uint32_t> Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result);
   void InsertIntoMap(const std::vector<Eigen::Vector3d>& points);
   void ResetImuRatePose();
@@ -169,6 +171,7 @@ class OdometryImpl final : public Odometry {
   Eigen::Vector3d good_omega_ = Eigen::Vector3d::Zero();
   int consecutive_divergences_ = 0;
   int consecutive_rejections_ = 0;
+  std::vector<double> point_weights_;  // ground_weight: per matched point of the current scan
   // lidar_only: the body rate of the constant-velocity model and whether a scan was seen.
   Eigen::Vector3d cv_omega_ = Eigen::Vector3d::Zero();
   bool cv_started_ = false;
@@ -398,20 +401,26 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
     kept.points.push_back(p);
     kept_index.push_back(i);
   }
-  if (config_.range_image_filter) DropNoise(&kept, &kept_index, result);
+  std::vector<std::uint8_t> ground;  // ground_weight: 1 per ground point of `kept`
+  if (config_.range_image_filter || GroundWeighted()) DropNoise(&kept, &kept_index, result, &ground);
   const std::vector<Eigen::Vector3f> deskewed = estimator::DeskewScan(kept, t_end, knots, state_);
   const std::vector<std::uint32_t> voxel = Downsample(deskewed, result);
   std::vector<Eigen::Vector3f> out;
+  point_weights_.clear();
   for (std::uint32_t v : voxel) {
     out.push_back(deskewed[v]);
     source->push_back(kept_index[v]);
+    if (GroundWeighted()) point_weights_.push_back(ground[v] != 0 ? config_.ground_weight : 1.0);
   }
   return out;
 }
 
-// range_image_filter: small clusters (dust, spray) leave before deskew and downsampling.
-void OdometryImpl::DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result) {
-  const preprocess::ClusterNoiseReport noise = preprocess::DropNoiseClusters(segmentation_, &kept->points, kept_index);
+// range_image_filter: small clusters (dust, spray) leave before deskew and downsampling;
+// ground_weight alone only labels the ground.
+void OdometryImpl::DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result,
+                             std::vector<std::uint8_t>* ground) {
+  const preprocess::ClusterNoiseReport noise = preprocess::DropNoiseClusters(
+      segmentation_, &kept->points, kept_index, config_.range_image_filter, ground);
   result->points_noise = noise.noise;
   result->points_ground = noise.ground;
   result->segmentation_skipped = noise.skipped;
@@ -475,14 +484,18 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   }
   const NavState prior = state_;
   const StateMatrix prior_covariance = covariance_;
-  estimator::ScanMatcher matcher(points, *map_, matcher_);
+  estimator::ScanMatcherOptions matching = matcher_;
+  if (GroundWeighted()) matching.point_weights = &point_weights_;
+  estimator::ScanMatcher matcher(points, *map_, matching);
   int stable = 0;  // stability weighting: stable rows at the last iterate
   const estimator::MeasurementModel model = [&](const NavState& iterate) {
     estimator::MeasurementBatch batch = matcher.Match(iterate);
     stable = batch.stable;
     return batch;
   };
-  const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update_, &state_, &covariance_);
+  estimator::IteratedUpdateOptions update = update_;
+  update.degeneracy_lever_arms = estimator::LeverArmMatrix(points, state_, config_.laser_point_cov);
+  const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update, &state_, &covariance_);
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;
   result->converged = report.converged;

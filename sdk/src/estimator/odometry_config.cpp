@@ -132,6 +132,7 @@ const std::vector<Entry>& Table() {
       Double("stability_kappa", &OdometryConfig::stability_kappa),
       Double("degeneracy_ratio", &OdometryConfig::degeneracy_ratio),
       Bool("degeneracy_remap", &OdometryConfig::degeneracy_remap),
+      Double("ground_weight", &OdometryConfig::ground_weight),
   };
   return table;
 }
@@ -183,6 +184,7 @@ Status ValidateOdometryConfig(const OdometryConfig& c) {
       Require(c.segment_min_cluster >= 1, "segment_min_cluster", ">= 1"),
       Require(c.stability_kappa > 0, "stability_kappa", "> 0"),
       Require(c.degeneracy_ratio >= 0 && c.degeneracy_ratio < 1, "degeneracy_ratio", "in [0, 1)"),
+      Require(c.ground_weight > 0 && c.ground_weight <= 1000, "ground_weight", "in (0, 1000]"),
   };
   for (const Status& s : checks) {
     if (!s.ok()) return s;

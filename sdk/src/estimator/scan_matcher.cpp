@@ -72,6 +72,15 @@ void ApplyStabilityWeights(const std::vector<std::optional<PlaneResidual>>& resu
   }
 }
 
+// R_j /= the point's own weight (rows in point order).
+void ApplyPointWeights(const std::vector<std::optional<PlaneResidual>>& results, const std::vector<double>& weights,
+                       MeasurementBatch* batch) {
+  Eigen::Index row = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (results[i]) batch->variance(row++) /= weights[i];
+  }
+}
+
 }  // namespace
 
 ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
@@ -112,6 +121,7 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
     ++row;
   }
   if (options_.stability.enabled) ApplyStabilityWeights(results, options_, &batch);
+  if (options_.point_weights != nullptr) ApplyPointWeights(results, *options_.point_weights, &batch);
   return batch;
 }
 

@@ -31,6 +31,9 @@ struct ScanMatcherOptions {
   /// iterate moves it less than this from where they were searched (0: search at every iterate).
   double reassociate_distance = 0.0;
   StabilityOptions stability;  ///< stability-weighted residuals (off by default)
+  /// Per point of the scan (same order): R_j is divided by it (ground_weight); null: all 1.
+  /// Must outlive the matcher.
+  const std::vector<double>* point_weights = nullptr;
 };
 
 /// Matching of one scan over the iterations of its update. A point's nearest neighbours and plane

@@ -5,8 +5,10 @@
 namespace sextant::preprocess {
 
 ClusterNoiseReport DropNoiseClusters(const RangeImageConfig& config, std::vector<Point>* points,
-                                     std::vector<std::uint32_t>* index) {
+                                     std::vector<std::uint32_t>* index, bool drop_noise,
+                                     std::vector<std::uint8_t>* ground) {
   ClusterNoiseReport report;
+  if (ground != nullptr) ground->assign(points->size(), 0);
   std::uint32_t rings = 0;
   for (const Point& p : *points) rings = std::max(rings, static_cast<std::uint32_t>(p.ring) + 1U);
   if (rings < kMinSegmentationRings) {
@@ -19,14 +21,17 @@ ClusterNoiseReport DropNoiseClusters(const RangeImageConfig& config, std::vector
   for (std::size_t i = 0; i < points->size(); ++i) {
     if (segmentation.labels[i] == SegmentLabel::kNoise) {
       ++report.noise;
-      continue;
+      if (drop_noise) continue;
     }
     (*points)[out] = (*points)[i];
     (*index)[out] = (*index)[i];
+    if (ground != nullptr) (*ground)[out] = segmentation.labels[i] == SegmentLabel::kGround ? 1 : 0;
     ++out;
   }
   points->resize(out);
   index->resize(out);
+  if (ground != nullptr) ground->resize(out);
+  if (!drop_noise) report.noise = 0;  // labelled, not dropped
   return report;
 }
 

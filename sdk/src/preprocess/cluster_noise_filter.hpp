@@ -21,8 +21,11 @@ struct ClusterNoiseReport {
   bool skipped = false;      ///< fewer than kMinSegmentationRings rings: nothing done
 };
 
-/// Removes the noise points from `points` and the same entries of `index` (kept parallel).
+/// Removes the noise points from `points` and the same entries of `index` (kept parallel); with
+/// `drop_noise` false only labels. `ground`, when given, receives 1 for each remaining point
+/// labelled ground and 0 otherwise (parallel to `points`; all 0 when skipped).
 ClusterNoiseReport DropNoiseClusters(const RangeImageConfig& config, std::vector<Point>* points,
-                                     std::vector<std::uint32_t>* index);
+                                     std::vector<std::uint32_t>* index, bool drop_noise = true,
+                                     std::vector<std::uint8_t>* ground = nullptr);
 
 }  // namespace sextant::preprocess

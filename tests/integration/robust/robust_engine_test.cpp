@@ -17,6 +17,7 @@ OdometryConfig AllMethods() {
   c.range_image_filter = true;
   c.stability_weighting = true;
   c.degeneracy_remap = true;
+  c.ground_weight = 2.0;
   return c;
 }
 
@@ -65,6 +66,31 @@ TEST(RobustEngine, MethodsOffLeaveTheirFieldsEmpty) {
     EXPECT_DOUBLE_EQ(r.voxel_leaf, 0.3);
     EXPECT_EQ(r.points_noise + r.points_ground + r.stable_matches, 0U);
   }
+}
+
+// ground_weight labels ground without range_image_filter (nothing dropped) and changes the
+// estimate (the ground rows' R changes), which stays accurate in the room.
+TEST(RobustEngine, GroundWeightUsesTheGroundWithoutDroppingAnything) {
+  const RoomSequence room = RoomUntil(3.0);
+  OdometryConfig plain = RoomConfig();
+  OdometryConfig weighted = RoomConfig();
+  weighted.ground_weight = 5.0;
+  const RunOutput a = RunEngine(plain, room.imu, room.scans);
+  const RunOutput b = RunEngine(weighted, room.imu, room.scans);
+  ASSERT_EQ(a.results.size(), b.results.size());
+  std::uint64_t ground = 0;
+  bool differs = false;
+  for (std::size_t i = 0; i < b.results.size(); ++i) {
+    EXPECT_EQ(a.results[i].points_ground, 0U);
+    EXPECT_EQ(b.results[i].points_noise, 0U);
+    ground += b.results[i].points_ground;
+    differs = differs || std::memcmp(&a.results[i].state.pose, &b.results[i].state.pose, sizeof(Pose)) != 0;
+  }
+  // Until the estimates part (the first scan), the same points reach the matcher: nothing dropped.
+  EXPECT_EQ(b.results.front().points_used, a.results.front().points_used);
+  EXPECT_GT(ground, 0U);
+  EXPECT_TRUE(differs) << "ground rows weigh more";
+  EXPECT_LT(Ape(b, room.trajectory).ape_trans.rmse, 0.1);
 }
 
 TEST(RobustEngine, ThreadCountDoesNotChangeResults) {

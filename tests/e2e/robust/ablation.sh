@@ -3,7 +3,8 @@
 # `sextant run` with the baseline and with each robustness method on, APE RMSE after SE(3)
 # alignment (`sextant eval`), the median engine ms per scan from the run summary (wall clock:
 # unreliable on a loaded machine) and the CPU time of the whole run (decode + engine, user + system
-# from /usr/bin/time) per processed scan.
+# from /usr/bin/time) per processed scan. Speed figures come from the Google Benchmark program
+# tests/bench/ablation (sextant_ablation_bench: the same sequences, engine CPU per scan).
 # usage: ablation.sh SEXTANT WORKDIR DURATION_S [SEQUENCE...]   (a SEQUENCE is scene:motion[:dust])
 set -euo pipefail
 sextant=$(realpath "$1") work=$2 duration=$3

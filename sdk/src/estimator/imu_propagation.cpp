@@ -38,14 +38,50 @@ PropagationJacobians PropagationJacobian(const NavState& x, const ImuInput& u, d
   return j;
 }
 
+namespace {
+
+// M = F_x·P: F_x is the identity except in the rotation, position and velocity rows, so only
+// those 9 rows of P change (each a sum of 3×24 products by the non-zero blocks).
+void LeftMultiply(const PropagationJacobians& j, StateMatrix* p) {
+  const double dt = j.f_x(kPos, kVel);
+  const Eigen::Matrix<double, 3, kDof> rot = p->middleRows<3>(kRot);
+  p->middleRows<3>(kRot) = j.f_x.block<3, 3>(kRot, kRot) * rot + j.f_x.block<3, 3>(kRot, kBiasGyro) * p->middleRows<3>(kBiasGyro);
+  p->middleRows<3>(kPos) += dt * p->middleRows<3>(kVel);
+  p->middleRows<3>(kVel) += j.f_x.block<3, 3>(kVel, kRot) * rot + j.f_x.block<3, 3>(kVel, kBiasAcc) * p->middleRows<3>(kBiasAcc) +
+                            dt * p->middleRows<3>(kGravity);
+}
+
+// M·F_xᵀ: likewise only the rotation, position and velocity columns change.
+void RightMultiplyTransposed(const PropagationJacobians& j, StateMatrix* m) {
+  const double dt = j.f_x(kPos, kVel);
+  const Eigen::Matrix<double, kDof, 3> rot = m->middleCols<3>(kRot);
+  m->middleCols<3>(kRot) = rot * j.f_x.block<3, 3>(kRot, kRot).transpose() +
+                           m->middleCols<3>(kBiasGyro) * j.f_x.block<3, 3>(kRot, kBiasGyro).transpose();
+  m->middleCols<3>(kPos) += dt * m->middleCols<3>(kVel);
+  m->middleCols<3>(kVel) += rot * j.f_x.block<3, 3>(kVel, kRot).transpose() +
+                            m->middleCols<3>(kBiasAcc) * j.f_x.block<3, 3>(kVel, kBiasAcc).transpose() +
+                            dt * m->middleCols<3>(kGravity);
+}
+
+}  // namespace
+
 void Propagate(const ImuInput& u, double dt, const ImuNoise& noise, NavState* x, StateMatrix* p) {
   const PropagationJacobians j = PropagationJacobian(*x, u, dt);
-  Eigen::Matrix<double, 12, 1> q;
-  q << Eigen::Vector3d::Constant(noise.gyr_cov), Eigen::Vector3d::Constant(noise.acc_cov),
-      Eigen::Vector3d::Constant(noise.b_gyr_cov), Eigen::Vector3d::Constant(noise.b_acc_cov);
-  // f_w already carries Δt, so F_w Q F_wᵀ is FAST-LIO's (Δt·F_w) Q (Δt·F_w)ᵀ.
-  *p = j.f_x * (*p) * j.f_x.transpose() + j.f_w * q.asDiagonal() * j.f_w.transpose();
-  *p = 0.5 * (*p + p->transpose());  // keep it symmetric against rounding
+  // P = F_x P F_xᵀ + F_w Q F_wᵀ by blocks (the dense 24×24 products were most of this function's
+  // cost: F_x has 6 non-identity blocks, F_w one 3×3 block per noise). f_w already carries Δt,
+  // so F_w Q F_wᵀ is FAST-LIO's (Δt·F_w) Q (Δt·F_w)ᵀ; Q is diagonal with one variance per noise.
+  LeftMultiply(j, p);
+  RightMultiplyTransposed(j, p);
+  const auto noise_block = [&](int row, int col, double variance) {
+    const Eigen::Matrix3d g = j.f_w.block<3, 3>(row, col);
+    p->block<3, 3>(row, row) += variance * (g * g.transpose());
+  };
+  noise_block(kRot, 0, noise.gyr_cov);
+  noise_block(kVel, 3, noise.acc_cov);
+  noise_block(kBiasGyro, 6, noise.b_gyr_cov);
+  noise_block(kBiasAcc, 9, noise.b_acc_cov);
+  const StateMatrix symmetric = 0.5 * (*p + p->transpose());  // against rounding; a temporary: no aliasing
+  *p = symmetric;
   *x = PropagateState(*x, u, dt);
 }
 

@@ -101,5 +101,29 @@ TEST(ImuPropagation, ConstantRateAndAccelerationIntegrateExactlyWhereTheModelIsE
   EXPECT_NEAR(y.position.x(), 2.0 * 0.01 * 0.01 * 100 * 99 / 2, 1e-12);
 }
 
+// Propagate works on the blocks of F_x and F_w; it must equal the dense formula it replaces.
+TEST(ImuPropagation, BlockCovarianceEqualsTheDenseProduct) {
+  std::mt19937_64 rng(7);
+  StateMatrix a;
+  for (int r = 0; r < kDof; ++r) {
+    for (int c = 0; c < kDof; ++c) a(r, c) = static_cast<double>(rng() % 2001) / 1000.0 - 1.0;
+  }
+  const StateMatrix p0 = a * a.transpose() + StateMatrix::Identity();  // symmetric positive definite
+  const ImuNoise noise{0.3, 0.2, 1e-3, 2e-3};
+  const NavState x = MovingState();
+  const double dt = 0.0025;
+  const PropagationJacobians j = PropagationJacobian(x, Input(), dt);
+  Eigen::Matrix<double, 12, 1> q;
+  q << Eigen::Vector3d::Constant(noise.gyr_cov), Eigen::Vector3d::Constant(noise.acc_cov),
+      Eigen::Vector3d::Constant(noise.b_gyr_cov), Eigen::Vector3d::Constant(noise.b_acc_cov);
+  const StateMatrix dense = j.f_x * p0 * j.f_x.transpose() + j.f_w * q.asDiagonal() * j.f_w.transpose();
+  StateMatrix p = p0;
+  NavState y = x;
+  Propagate(Input(), dt, noise, &y, &p);
+  EXPECT_LT((p - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff()) << (p - dense);
+  EXPECT_TRUE(p.isApprox(p.transpose(), 0.0));
+  EXPECT_TRUE(y.rotation.isApprox(PropagateState(x, Input(), dt).rotation, 0.0));
+}
+
 }  // namespace
 }  // namespace sextant::estimator

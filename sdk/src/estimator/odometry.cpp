@@ -16,10 +16,12 @@
 #include "estimator/point_to_plane.hpp"
 #include "estimator/scan_matcher.hpp"
 #include "estimator/static_initializer.hpp"
+#include "estimator/worker_pool.hpp"
 #include "map/map_config.hpp"
 #include "math/so3.hpp"
 #include "preprocess/adaptive_voxel_filter.hpp"
 #include "preprocess/cluster_noise_filter.hpp"
+#include "preprocess/ring_decimator.hpp"
 #include "preprocess/voxel_filter.hpp"
 
 namespace sextant {
@@ -80,7 +82,9 @@ class OdometryImpl final : public Odometry {
  public:
   OdometryImpl(const OdometryConfig& config, Logger logger, std::unique_ptr<map::PointMap> map)
       : config_(config), logger_(std::move(logger)), map_(std::move(map)),
-        cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)) {
+        cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)),
+        decimator_(static_cast<std::uint32_t>(config.point_filter_num)),
+        pool_(static_cast<std::size_t>(config.threads)) {
     estimator::StaticInitializerOptions init;
     init.window_s = config.init_window;
     init.gravity_magnitude = config.gravity;
@@ -144,7 +148,9 @@ class OdometryImpl final : public Odometry {
   estimator::ScanMatcherOptions matcher_;
   estimator::IteratedUpdateOptions update_;
   preprocess::AdaptiveVoxelFilter adaptive_voxel_;
+  preprocess::RingDecimator decimator_;
   preprocess::RangeImageConfig segmentation_;
+  estimator::WorkerPool pool_;  // the matcher's threads, started once
 
   bool initialized_ = false;
   double accel_scale_ = 1.0;
@@ -387,8 +393,11 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   kept.points.reserve(scan.points.size());
   kept_index.reserve(scan.points.size());
   const double blind2 = config_.blind * config_.blind;
+  decimator_.StartScan();
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
     const Point& p = scan.points[i];
+    // Blind points count in their ring's stride, so the kept ones stay evenly spaced in angle.
+    const bool decimated = !decimator_.Keep(p.ring);
     const double x = p.x;
     const double y = p.y;
     const double z = p.z;
@@ -397,7 +406,7 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
       ++result->points_blind;
       continue;
     }
-    if (i % static_cast<std::uint32_t>(config_.point_filter_num) != 0) continue;
+    if (decimated) continue;
     kept.points.push_back(p);
     kept_index.push_back(i);
   }
@@ -486,7 +495,7 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   const StateMatrix prior_covariance = covariance_;
   estimator::ScanMatcherOptions matching = matcher_;
   if (GroundWeighted()) matching.point_weights = &point_weights_;
-  estimator::ScanMatcher matcher(points, *map_, matching);
+  estimator::ScanMatcher matcher(points, *map_, matching, &pool_);
   int stable = 0;  // stability weighting: stable rows at the last iterate
   const estimator::MeasurementModel model = [&](const NavState& iterate) {
     estimator::MeasurementBatch batch = matcher.Match(iterate);

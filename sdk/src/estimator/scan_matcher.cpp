@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <optional>
-#include <thread>
 
 namespace sextant::estimator {
 namespace {
@@ -84,13 +83,18 @@ void ApplyPointWeights(const std::vector<std::optional<PlaneResidual>>& results,
 }  // namespace
 
 ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
-                         const ScanMatcherOptions& options)
-    : points_(points), map_(map), options_(options), associations_(points.size()) {}
+                         const ScanMatcherOptions& options, WorkerPool* pool)
+    : points_(points), map_(map), options_(options), associations_(points.size()), pool_(pool) {
+  if (pool_ == nullptr) {
+    own_pool_ = std::make_unique<WorkerPool>(static_cast<std::size_t>(std::max(1, options.threads)));
+    pool_ = own_pool_.get();
+  }
+}
 
 MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
   std::vector<std::optional<PlaneResidual>> results(points_.size());
-  const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(options_.threads), 1,
-                                                      std::max<std::size_t>(1, points_.size() / 64));
+  const std::size_t wanted = std::min(pool_->size(), static_cast<std::size_t>(std::max(1, options_.threads)));
+  const std::size_t threads = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, points_.size() / 64));
   const std::size_t chunk = (points_.size() + threads - 1) / threads;
   std::vector<Scratch> scratch(threads);
   auto run = [&](std::size_t t) {
@@ -99,10 +103,7 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
       results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i]);
     }
   };
-  std::vector<std::thread> workers;
-  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
-  run(0);  // the calling thread takes the first chunk
-  for (std::thread& w : workers) w.join();
+  pool_->Run(threads, run);  // the calling thread takes the first chunk
   for (const Scratch& s : scratch) searches_ += s.searches;
   std::size_t count = 0;
   for (const auto& r : results) {

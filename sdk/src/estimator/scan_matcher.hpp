@@ -6,12 +6,14 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 #include "estimator/iterated_update.hpp"
 #include "estimator/nav_state.hpp"
 #include "estimator/point_to_plane.hpp"
 #include "estimator/stability_weights.hpp"
+#include "estimator/worker_pool.hpp"
 #include "map/point_map.hpp"
 
 namespace sextant::estimator {
@@ -41,10 +43,14 @@ struct ScanMatcherOptions {
 /// `reassociate_distance` since they were last searched (FAST-LIO2 likewise keeps its
 /// correspondences between iterates); the residual and its Jacobian are always recomputed at the
 /// current iterate. Each point's association is its own slot, so the batch is the same for any
-/// thread count. Thread-safety: not thread-safe; `points` and `map` must outlive it unchanged.
+/// thread count. Thread-safety: not thread-safe; `points`, `map` and `pool` must outlive it
+/// unchanged.
 class ScanMatcher {
  public:
-  ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map, const ScanMatcherOptions& options);
+  /// `pool`: the threads to match on (at most options.threads of them are used); null: the
+  /// matcher starts its own options.threads - 1 workers, kept across its iterates.
+  ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map, const ScanMatcherOptions& options,
+              WorkerPool* pool = nullptr);
   /// Measurements at `iterate`.
   MeasurementBatch Match(const NavState& iterate);
   /// Nearest-neighbour searches done so far (diagnostics).
@@ -64,6 +70,8 @@ class ScanMatcher {
   const map::PointMap& map_;
   ScanMatcherOptions options_;
   std::vector<Association> associations_;
+  std::unique_ptr<WorkerPool> own_pool_;  // when no pool was given
+  WorkerPool* pool_;
   std::size_t searches_ = 0;
 };
 

@@ -1,0 +1,50 @@
+// A few persistent threads for the matcher's fixed partition. Starting a std::thread per iterate
+// (4 iterates a scan, 10-20 scans a second) cost more than the matching of a small Livox scan;
+// these threads start once per engine and sleep between jobs.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sextant::estimator {
+
+/// Runs tasks 0..n-1 of a job in parallel, task 0 on the calling thread and task t on worker t-1:
+/// the same task always runs on the same thread, and the pool never splits or steals work, so a
+/// caller that writes per-task results and reduces them in task order is deterministic.
+/// Thread-safety: Run may be called from one thread at a time (the engine's); the destructor
+/// joins the workers.
+class WorkerPool {
+ public:
+  /// `threads` >= 1 in total, the caller included (1: no worker thread, Run is a plain loop).
+  explicit WorkerPool(std::size_t threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Threads a job may use, the caller included.
+  std::size_t size() const { return workers_.size() + 1; }
+  /// Runs task(t) for t in [0, tasks) (tasks <= size()) and returns when all are done. An
+  /// exception thrown by a task is rethrown here (the first, by task order).
+  void Run(std::size_t tasks, const std::function<void(std::size_t)>& task);
+
+ private:
+  void WorkerLoop(std::size_t index);
+
+  std::mutex mutex_;
+  std::condition_variable wake_;       // a new job (or shutdown)
+  std::condition_variable done_;       // the last worker of a job finished
+  const std::function<void(std::size_t)>* task_ = nullptr;
+  std::size_t tasks_ = 0;
+  std::size_t pending_ = 0;            // workers still running the current job
+  std::size_t generation_ = 0;         // counts jobs, so a worker runs each job once
+  bool stop_ = false;
+  std::vector<std::exception_ptr> errors_;  // per task of the current job
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace sextant::estimator

@@ -1,0 +1,59 @@
+// point_filter_num per ring: every ring keeps every N-th of its own points, whatever the lasers'
+// interleaving in the scan.
+#include "preprocess/ring_decimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace sextant::preprocess {
+namespace {
+
+// A 16-laser spin: each firing emits one point per laser, in laser order.
+std::vector<std::uint16_t> InterleavedRings(int firings, int lasers) {
+  std::vector<std::uint16_t> rings;
+  for (int f = 0; f < firings; ++f) {
+    for (int l = 0; l < lasers; ++l) rings.push_back(static_cast<std::uint16_t>(l));
+  }
+  return rings;
+}
+
+TEST(RingDecimator, KeepsEveryNthPointOfEachRing) {
+  RingDecimator decimator(4);
+  decimator.StartScan();
+  std::vector<int> kept(16, 0);
+  std::vector<int> firing_of_kept;
+  const std::vector<std::uint16_t> rings = InterleavedRings(100, 16);
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    if (decimator.Keep(rings[i])) {
+      ++kept[rings[i]];
+      if (rings[i] == 5) firing_of_kept.push_back(static_cast<int>(i / 16));
+    }
+  }
+  for (int l = 0; l < 16; ++l) EXPECT_EQ(kept[static_cast<std::size_t>(l)], 25) << "ring " << l;  // a scan-order stride keeps 4 rings only
+  ASSERT_EQ(firing_of_kept.size(), 25U);
+  for (std::size_t k = 0; k < firing_of_kept.size(); ++k) EXPECT_EQ(firing_of_kept[k], static_cast<int>(4 * k));
+}
+
+TEST(RingDecimator, StartScanRestartsEveryRing) {
+  RingDecimator decimator(3);
+  decimator.StartScan();
+  EXPECT_TRUE(decimator.Keep(7));
+  EXPECT_FALSE(decimator.Keep(7));
+  EXPECT_TRUE(decimator.Keep(2));
+  decimator.StartScan();
+  EXPECT_TRUE(decimator.Keep(7));
+  EXPECT_TRUE(decimator.Keep(2));
+  EXPECT_FALSE(decimator.Keep(2));
+}
+
+TEST(RingDecimator, OneKeepsEverythingAndZeroActsAsOne) {
+  for (std::uint32_t every : {0U, 1U}) {
+    RingDecimator decimator(every);
+    decimator.StartScan();
+    for (std::uint16_t ring : {0, 0, 0, 65535, 65535}) EXPECT_TRUE(decimator.Keep(ring));
+  }
+}
+
+}  // namespace
+}  // namespace sextant::preprocess

@@ -12,6 +12,9 @@ add_library(sextant_capi_objects OBJECT
   src/imu_source.cpp
   src/imu_source_counters.cpp
   src/last_error.cpp
+  src/latency_histogram.cpp
+  src/live.cpp
+  src/live_options.cpp
   src/livox_decoder.cpp
   src/log_bridge.cpp
   src/odometry.cpp

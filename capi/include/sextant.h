@@ -550,7 +550,47 @@ typedef struct sextant_odometry_result {
   double information_eigenvalues[6];  /**< ascending; a small one flags a degenerate direction */
   uint64_t map_points;              /**< points in the map after the insert */
   size_t deskewed_count;            /**< points sextant_odometry_deskewed_points gives */
+  /* The struct of the first release ends here (SEXTANT_ODOMETRY_RESULT_V1_SIZE bytes); a caller
+   * whose size is that gets the fields above only. Health fields (docs/robustness.md): */
+  double residual_rms;              /**< m: RMS point-to-plane residual at the last iterate */
+  /** Largest over smallest information eigenvalue (1 = isotropic; capped at 1e15 when a direction
+   *  is unconstrained; 0 without update). */
+  double information_condition;
+  /** 1 when the estimate diverged at this scan (non-finite state, velocity or residual beyond the
+   *  divergence_* limits, ...): the engine reset to the last good state carried forward, and the
+   *  pose is that reset state; divergence_reason says what diverged. */
+  int32_t diverged;
+  /** 1 when the scan matched fewer than min_match_ratio of its points: its update was discarded,
+   *  it was not inserted into the map, and the pose is the prediction. */
+  int32_t rejected;
+  /** What diverged, with the offending value ("" when nothing did; never NULL). Owned by the
+   *  engine: valid until the next pop_result or destroy (in a sextant_state_callback: during the
+   *  call). */
+  const char *divergence_reason;
+  double voxel_leaf;                /**< m: leaf the scan was downsampled with (adaptive_voxel moves it) */
+  uint32_t points_noise;            /**< range_image_filter: dropped as clusters too small (dust, spray) */
+  uint32_t points_ground;           /**< range_image_filter: labelled ground (kept) */
+  int32_t segmentation_skipped;     /**< 1 when range_image_filter is on but the scan has < 8 rings */
+  uint32_t stable_matches;          /**< stability_weighting: matches whose neighbourhood is stable */
+  /** Ascending eigenvalues (m⁻²) of the position 3 × 3 block of the measurement information
+   *  HᵀR⁻¹H at the last iterate (0 without update). */
+  double position_eigenvalues[3];
+  /** Unit axes of position_eigenvalues in the world frame: axis i is elements [3i, 3i+3). */
+  double position_axes[9];
+  double rotation_eigenvalues[3];   /**< ascending eigenvalues (rad⁻²) of the rotation 3 × 3 block */
+  double rotation_axes[9];          /**< unit axes of rotation_eigenvalues (world frame), as position_axes */
+  /** Unconstrained position directions (0-3): the first degenerate_position of position_axes
+   *  have an eigenvalue below degeneracy_ratio × the block's largest. */
+  uint32_t degenerate_position;
+  uint32_t degenerate_rotation;     /**< unconstrained rotation directions (0-3), as degenerate_position */
+  /** Wall-clock time the engine spent on this scan, ns (steady clock; diagnostics only, not
+   *  deterministic). */
+  int64_t processing_ns;
 } sextant_odometry_result;
+
+/** The size of the first published sextant_odometry_result (up to deskewed_count): callers built
+ *  against it set size to this; every call that fills the struct accepts any size from it up. */
+#define SEXTANT_ODOMETRY_RESULT_V1_SIZE (offsetof(sextant_odometry_result, residual_rms))
 
 /** Counts of everything the engine discarded, by reason. */
 typedef struct sextant_odometry_counters {
@@ -561,7 +601,21 @@ typedef struct sextant_odometry_counters {
   uint64_t scans_before_init;      /**< dropped: arrived before static initialization */
   uint64_t scans_out_of_order;     /**< rejected: ended before the previous scan */
   uint64_t scans_without_matches;  /**< processed with too few matches (no update) */
+  /* The struct of the first release ends here (SEXTANT_ODOMETRY_COUNTERS_V1_SIZE bytes). */
+  uint64_t imu_nonfinite;          /**< rejected: NaN or infinite gyro / accel */
+  uint64_t imu_ignored;            /**< ignored: lidar_only mode */
+  uint64_t imu_gaps;               /**< steps between samples longer than max_imu_gap (kept, counted) */
+  uint64_t scans_clock_mismatch;   /**< dropped: farther than max_clock_offset from the IMU stream */
+  uint64_t scans_rejected;         /**< matched below min_match_ratio (sextant_odometry_result.rejected) */
+  uint64_t divergences;            /**< scans whose estimate diverged (sextant_odometry_result.diverged) */
+  uint64_t reinitializations;      /**< full restarts after repeated divergence */
+  uint64_t scans_degenerate;       /**< scans with at least one degenerate direction */
+  uint64_t scans_segmentation_skipped;  /**< range_image_filter skipped: < 8 rings */
+  uint64_t points_noise;           /**< points dropped by range_image_filter */
 } sextant_odometry_counters;
+
+/** The size of the first published sextant_odometry_counters (up to scans_without_matches). */
+#define SEXTANT_ODOMETRY_COUNTERS_V1_SIZE (offsetof(sextant_odometry_counters, imu_nonfinite))
 
 /** An engine with the settings and log callback of `config` (copied; NULL = defaults).
  *  SEXTANT_INVALID_ARGUMENT names the offending setting. */
@@ -607,6 +661,163 @@ SEXTANT_API sextant_status sextant_odometry_get_counters(const sextant_odometry 
  *  inside push calls (when a scan is processed); it is empty before the first scan. */
 SEXTANT_API sextant_status sextant_odometry_map_points(const sextant_odometry *odometry, float *xyz,
                                                        size_t capacity, size_t *count);
+
+/* ============================== live odometry ============================== */
+
+/** Live sensors in, poses out: UDP sockets (LiDAR data, Sextant IMU records), a libpcap
+ *  interface and IMU devices read on the library's receiving threads, merged into capture-time
+ *  order, decoded into scans and samples, queued (bounded) to the engine, which runs on the
+ *  thread calling sextant_live_poll. When the engine falls behind, whole scans are dropped (the
+ *  oldest queued one), never partial scans and never IMU samples; every drop is counted.
+ *  docs/run.md ("Live") describes threads, queues, latency and what equality with an offline
+ *  run holds. Thread-safety: create, start, poll, odometry_counters and destroy from one thread
+ *  at a time (the engine thread); stop, stats, counters and port from any thread at any time
+ *  (also from the callback). */
+typedef struct sextant_live sextant_live;
+
+/** Live settings. The strings and arrays are read during sextant_live_create only. */
+typedef struct sextant_live_options {
+  size_t size;                     /**< sizeof(sextant_live_options), set by _init */
+  /** LiDAR UDP ports as "[ADDR:]PORT" ("2368", "127.0.0.1:2368"; port 0 = any free port, see
+   *  sextant_live_port); ADDR is the local IPv4 address to bind (default every interface).
+   *  NULL when udp_count is 0 (default). */
+  const char *const *udp;
+  size_t udp_count;                /**< entries of udp (default 0) */
+  /** IMU sources, the strings of `sextant record --imu`: "serial:/dev/ttyUSB0?protocol=xsens",
+   *  "hid:VID:PID", or "udp:[ADDR:]PORT" for Sextant IMU records (what `sextant replay`
+   *  re-emits from a recording). NULL when imu_count is 0 (default). */
+  const char *const *imu;
+  size_t imu_count;                /**< entries of imu (default 0) */
+  const char *interface;           /**< libpcap interface to capture UDP on; NULL/"" = none (default) */
+  const char *filter;              /**< BPF filter for interface; NULL/"" = all UDP (default) */
+  /** Decoding: model, calibration, LiDAR stream, clock (0 = auto means capture: live packets
+   *  carry kernel receive times), lidar_only, IMU stream id. NULL = defaults (default). */
+  const sextant_capture_options *decode;
+  /** Record everything received into this file (.pcap or .pcap.zst) in the merged order the
+   *  decoders see, so sextant_run_capture on it reproduces the live run. NULL/"" = no (default). */
+  const char *record_path;
+  uint32_t max_queued_scans;       /**< scans waiting for the engine before the oldest is dropped (default 4) */
+  uint32_t max_queued_imu;         /**< IMU samples waiting; beyond it receiving waits, never drops (default 65536) */
+  uint32_t receive_buffer_mb;      /**< socket receive buffer per UDP port, MB (default 64) */
+  int32_t imu_rate_poses;          /**< 1: also deliver a pose after every IMU sample once initialized (default 0) */
+  int64_t lidar_timeout_ns;        /**< LiDAR silent this long is reported lost (default 500 ms) */
+  int64_t imu_timeout_ns;          /**< IMU silent this long is reported lost (default 200 ms) */
+} sextant_live_options;
+
+/** Fills *options with the defaults and sets options->size. */
+SEXTANT_API void sextant_live_options_init(sextant_live_options *options);
+
+/** Kinds of sextant_live_output. */
+#define SEXTANT_LIVE_SCAN_POSE 0  /**< a scan was processed: pose and full result */
+#define SEXTANT_LIVE_IMU_POSE 1   /**< the IMU-rate pose after a sample (imu_rate_poses) */
+#define SEXTANT_LIVE_LIDAR_LOST 2 /**< no LiDAR packet for lidar_timeout_ns */
+#define SEXTANT_LIVE_LIDAR_BACK 3 /**< LiDAR packets again after a loss */
+#define SEXTANT_LIVE_IMU_LOST 4   /**< no IMU sample for imu_timeout_ns */
+#define SEXTANT_LIVE_IMU_BACK 5   /**< IMU samples again after a loss */
+
+/** One output of a live run, valid during the callback only. `size` is the library's
+ *  sizeof(sextant_live_output): a caller built against an older header reads what it knows. */
+typedef struct sextant_live_output {
+  size_t size;                           /**< sizeof(sextant_live_output) of the library */
+  int32_t kind;                          /**< SEXTANT_LIVE_* */
+  sextant_pose pose;                     /**< SCAN_POSE, IMU_POSE: the pose (world <- IMU body) */
+  /** SCAN_POSE: the full result with its health (size set to the library's); else NULL. */
+  const sextant_odometry_result *result;
+  const sextant_point *deskewed;         /**< SCAN_POSE: the deskewed points (NULL if none) */
+  size_t deskewed_count;                 /**< SCAN_POSE: their number */
+  /** CLOCK_REALTIME ns: receive time of the packet that completed the scan or carried the
+   *  sample; for a loss or return, when the pipeline noticed it. */
+  int64_t received_ns;
+  /** SCAN_POSE, IMU_POSE: ms from received_ns to the pose being available (before this call);
+   *  0 for sensor events. */
+  double latency_ms;
+} sextant_live_output;
+
+/** Receives each output, in order. Runs on the thread calling sextant_live_poll, inside it. It
+ *  may call sextant_live_stop, _stats, _counters, _port and _odometry_counters on this handle
+ *  and any function of other handles; sextant_live_poll on this handle fails with SEXTANT_BUSY
+ *  from here and destroy must not be called. Keep it short: the engine waits for it. */
+typedef void (*sextant_live_callback)(void *user_data, const sextant_live_output *output);
+
+/** A live run with the engine settings and log callback of `config` (copied; NULL = defaults)
+ *  and `options` (NULL = defaults, which receive nothing: start then fails). Nothing is opened
+ *  yet. Errors: SEXTANT_INVALID_ARGUMENT naming a bad option or setting. The log callback may
+ *  run on the receiving threads (sensor lost/back, decoder notes) concurrently with poll. */
+SEXTANT_API sextant_status sextant_live_create(const sextant_live_options *options, const sextant_config *config,
+                                               sextant_live **live);
+
+/** Stops (if started) and frees. NULL is a no-op. Not from the callback, and not while another
+ *  thread is inside sextant_live_poll. */
+SEXTANT_API void sextant_live_destroy(sextant_live *live);
+
+/** Opens every source and starts the receiving threads. SEXTANT_BUSY when the port is in use
+ *  or the handle was already started (a live handle starts once), SEXTANT_NOT_FOUND for a missing
+ *  device or interface, SEXTANT_PERMISSION_DENIED, SEXTANT_INVALID_ARGUMENT when no source was
+ *  given or for a bad filter. */
+SEXTANT_API sextant_status sextant_live_start(sextant_live *live);
+
+/** Runs the engine on the calling thread: waits up to `timeout_ms` (0 = no wait, -1 = up to an
+ *  hour) for the pipeline's next item, feeds it and every item ready after it to the engine and
+ *  calls `callback` (NULL = none: read the poses another way, e.g. the counters) for each output;
+ *  *delivered (optional) gets how many outputs. SEXTANT_TIMEOUT when no item came, SEXTANT_OK
+ *  when some did (possibly without output: e.g. an IMU sample without imu_rate_poses),
+ *  SEXTANT_END_OF_STREAM once stopped and drained, a receiving error (socket, recorder) once,
+ *  after what came before it, SEXTANT_BUSY before start or from the callback. */
+SEXTANT_API sextant_status sextant_live_poll(sextant_live *live, int timeout_ms, sextant_live_callback callback,
+                                             void *user_data, size_t *delivered);
+
+/** Stops receiving (idempotent; any thread, also the callback): what was received is still
+ *  merged and decoded, the scan in progress is emitted and the recording closed; poll then
+ *  drains the queue and returns SEXTANT_END_OF_STREAM. Before start it only marks the handle
+ *  stopped. */
+SEXTANT_API sextant_status sextant_live_stop(sextant_live *live);
+
+/** Counters of a live run (all counts since start; a snapshot). */
+typedef struct sextant_live_stats {
+  size_t size;                    /**< sizeof(sextant_live_stats), set by the caller */
+  uint64_t packets;               /**< datagrams released by the merge to the decoders */
+  uint64_t late_packets;          /**< arrived older than one already released (kept, arrival order) */
+  uint64_t kernel_drops;          /**< lost in socket / capture buffers (kernel counts) */
+  uint64_t truncated;             /**< datagrams longer than the receive buffer (dropped) */
+  uint64_t interface_non_udp;     /**< interface frames that are not whole UDP datagrams */
+  uint64_t scans;                 /**< scans assembled */
+  uint64_t scans_dropped;         /**< scans dropped because the engine fell behind (queue full) */
+  uint64_t scans_to_engine;       /**< scans fed to the engine (scans - scans_dropped once drained) */
+  uint64_t imu_samples;           /**< IMU samples queued (none is ever dropped) */
+  uint64_t imu_to_engine;         /**< IMU samples fed to the engine */
+  uint64_t imu_waits;             /**< times the IMU bound made the receiving side wait */
+  uint64_t max_queued_scans;      /**< largest number of scans waiting at once */
+  uint64_t lidar_losses;          /**< LiDAR lost reports */
+  uint64_t imu_losses;            /**< IMU lost reports */
+  uint64_t imu_disconnects;       /**< IMU devices unplugged */
+  uint64_t imu_reconnects;        /**< IMU devices reopened */
+  uint64_t recorded;              /**< records written to the recording */
+  uint64_t scan_poses;            /**< SCAN_POSE outputs */
+  uint64_t imu_poses;             /**< IMU_POSE outputs */
+  /** Scan-to-pose latency (receive time of a scan's last packet to its pose), ms, median and p99
+   *  over every scan pose so far (histogram bins 1 % wide: within 1 %); 0 before the first. */
+  double scan_latency_median_ms;
+  double scan_latency_p99_ms;     /**< see scan_latency_median_ms */
+  double imu_latency_median_ms;   /**< the same for IMU_POSE outputs */
+  double imu_latency_p99_ms;      /**< see imu_latency_median_ms */
+} sextant_live_stats;
+
+/** Fills *stats (stats->size must be set). Any thread. */
+SEXTANT_API sextant_status sextant_live_stats_get(const sextant_live *live, sextant_live_stats *stats);
+
+/** The decoders' counters (sextant_capture_counters' names and rules; discards_only != 0: only
+ *  the non-zero discard counters). Empty before start. Any thread. */
+SEXTANT_API sextant_status sextant_live_counters(const sextant_live *live, int discards_only,
+                                                 sextant_counter *counters, size_t capacity, size_t *count);
+
+/** The local port bound for UDP endpoint `index`: the udp entries first, then the "udp:" entries
+ *  of imu, in order (port 0 resolved). SEXTANT_BUSY before start, SEXTANT_INVALID_ARGUMENT for an
+ *  index out of range. Any thread. */
+SEXTANT_API sextant_status sextant_live_port(const sextant_live *live, size_t index, uint16_t *port);
+
+/** The engine's discard counters (counters->size set). The engine thread only (or the callback). */
+SEXTANT_API sextant_status sextant_live_odometry_counters(const sextant_live *live,
+                                                          sextant_odometry_counters *counters);
 
 /* ============================== running a capture ============================== */
 

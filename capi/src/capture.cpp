@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "capture_options.hpp"
+#include "capture_counters.hpp"
 #include "checks.hpp"
 #include "handles.hpp"
 #include "last_error.hpp"
@@ -52,18 +53,6 @@ const char* LidarName(drv::CaptureLidarKind kind) {
   return "none";
 }
 
-Status CopyCounters(const std::vector<drv::CaptureCounter>& all, sextant_counter* out, std::size_t capacity,
-                    std::size_t* count) {
-  *count = all.size();
-  if (capacity == 0 && out == nullptr) return Status::Ok();
-  if (Status s = NotNull(out, "sextant_capture_counters", "counters"); !s.ok()) return s;
-  if (capacity < all.size()) {
-    return Status(StatusCode::kInvalidArgument, "sextant_capture_counters: capacity " + std::to_string(capacity) +
-                                                    " is below the " + std::to_string(all.size()) + " counters");
-  }
-  for (std::size_t i = 0; i < all.size(); ++i) out[i] = sextant_counter{all[i].name, all[i].count};
-  return Status::Ok();
-}
 
 }  // namespace
 
@@ -164,7 +153,7 @@ SEXTANT_API sextant_status sextant_capture_counters(const sextant_capture* captu
     if (Status s = NotNull(count, "sextant_capture_counters", "count"); !s.ok()) return s;
     const std::vector<drv::CaptureCounter> all =
         discards_only != 0 ? capture->source->Discards() : capture->source->Counters();
-    return CopyCounters(all, counters, capacity, count);
+    return sextant::capi::CopyCounters(all, "sextant_capture_counters", counters, capacity, count);
   });
 }
 

@@ -66,7 +66,7 @@ SEXTANT_API sextant_status sextant_odometry_pop_result(sextant_odometry* odometr
     if (Status s = NotNull(odometry, "sextant_odometry_pop_result", "odometry"); !s.ok()) return s;
     if (Status s = NotNull(result, "sextant_odometry_pop_result", "result"); !s.ok()) return s;
     if (Status s = NotNull(has_result, "sextant_odometry_pop_result", "has_result"); !s.ok()) return s;
-    if (Status s = sextant::capi::SizeAtLeast(result->size, sizeof(sextant_odometry_result),
+    if (Status s = sextant::capi::SizeAtLeast(result->size, SEXTANT_ODOMETRY_RESULT_V1_SIZE,
                                               "sextant_odometry_pop_result", "result");
         !s.ok()) {
       return s;
@@ -125,7 +125,7 @@ SEXTANT_API sextant_status sextant_odometry_get_counters(const sextant_odometry*
   return Guarded([&] {
     if (Status s = NotNull(odometry, "sextant_odometry_get_counters", "odometry"); !s.ok()) return s;
     if (Status s = NotNull(counters, "sextant_odometry_get_counters", "counters"); !s.ok()) return s;
-    if (Status s = sextant::capi::SizeAtLeast(counters->size, sizeof(sextant_odometry_counters),
+    if (Status s = sextant::capi::SizeAtLeast(counters->size, SEXTANT_ODOMETRY_COUNTERS_V1_SIZE,
                                               "sextant_odometry_get_counters", "counters");
         !s.ok()) {
       return s;

@@ -61,7 +61,7 @@ extern "C" SEXTANT_API sextant_status sextant_run_capture(const char* path, cons
   return Guarded([&] {
     if (Status s = NotNull(path, "sextant_run_capture", "path"); !s.ok()) return s;
     if (counters != nullptr) {
-      if (Status s = sextant::capi::SizeAtLeast(counters->size, sizeof(sextant_odometry_counters), "sextant_run_capture",
+      if (Status s = sextant::capi::SizeAtLeast(counters->size, SEXTANT_ODOMETRY_COUNTERS_V1_SIZE, "sextant_run_capture",
                                                 "counters");
           !s.ok()) {
         return s;

@@ -5,6 +5,8 @@ sextant_add_gtest(sextant_capi_test
   capi_test.cpp
   capi_capture_test.cpp
   capi_config_test.cpp
+  capi_latency_histogram_test.cpp
+  ${PROJECT_SOURCE_DIR}/capi/src/latency_histogram.cpp
   capi_livox_test.cpp
   capi_odometry_test.cpp
   capi_recorder_test.cpp
@@ -12,6 +14,7 @@ sextant_add_gtest(sextant_capi_test
   capi_udp_test.cpp
   capi_velodyne_test.cpp
   LIBS sextant::sextant sextant::drivers sextant::sdk Eigen3::Eigen)
+target_include_directories(sextant_capi_test PRIVATE ${PROJECT_SOURCE_DIR}/capi/src)  # internal pieces
 
 # Replaces the global operator new, so it is a program of its own.
 sextant_add_gtest(sextant_capi_alloc_failure_test capi_alloc_failure_test.cpp LIBS sextant::sextant)

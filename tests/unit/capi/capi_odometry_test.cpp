@@ -2,6 +2,8 @@
 // C++ engine gives; logging, IMU-rate pose, counters and error paths.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -55,12 +57,17 @@ void Feed(const Input& in, PushImu push_imu, PushScan push_scan) {
   }
 }
 
-std::vector<sextant_odometry_result> RunThroughC(sextant_odometry* odo, std::vector<size_t>* deskewed = nullptr) {
+constexpr unsigned char kUntouched = 0xAB;  // fill of the caller's struct before each pop
+
+// `result_size`: what the caller puts in result->size (an older caller's smaller struct).
+std::vector<sextant_odometry_result> RunThroughC(sextant_odometry* odo, std::vector<size_t>* deskewed = nullptr,
+                                                 size_t result_size = sizeof(sextant_odometry_result)) {
   std::vector<sextant_odometry_result> results;
   auto pop = [&] {
     for (;;) {
-      sextant_odometry_result r{};
-      r.size = sizeof r;
+      sextant_odometry_result r;
+      std::memset(static_cast<void*>(&r), kUntouched, sizeof r);
+      r.size = result_size;
       int has = 0;
       EXPECT_EQ(sextant_odometry_pop_result(odo, &r, &has), SEXTANT_OK);
       if (has == 0) return;
@@ -150,6 +157,147 @@ TEST(CApiOdometry, SameBitsAsTheCxxEngine) {
   EXPECT_EQ(counters.imu_samples, SyntheticInput().imu.size());
   EXPECT_EQ(counters.scans, c.size());
   EXPECT_EQ(counters.scans + counters.scans_before_init, SyntheticInput().scans.size());
+}
+
+// The robustness methods on, so that every health field carries something.
+ConfigPtr RobustConfig() {
+  ConfigPtr c = FastConfig();
+  for (const char* key : {"adaptive_voxel", "range_image_filter", "stability_weighting"}) {
+    EXPECT_EQ(sextant_config_set(c.get(), key, "true"), SEXTANT_OK) << key;
+  }
+  EXPECT_EQ(sextant_config_set(c.get(), "adaptive_voxel_target", "3000"), SEXTANT_OK);
+  return c;
+}
+
+OdometryConfig RobustCxxConfig() {
+  OdometryConfig c;
+  c.filter_size_surf = 0.3;
+  c.filter_size_map = 0.3;
+  c.adaptive_voxel = true;
+  c.range_image_filter = true;
+  c.stability_weighting = true;
+  c.adaptive_voxel_target = 3000;
+  return c;
+}
+
+void ExpectAxes(const double* c, const std::array<Vec3, 3>& cxx, size_t scan) {
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(c[3 * i], cxx[i].x) << scan;
+    EXPECT_EQ(c[3 * i + 1], cxx[i].y) << scan;
+    EXPECT_EQ(c[3 * i + 2], cxx[i].z) << scan;
+  }
+}
+
+void ExpectSameHealth(const sextant_odometry_result& c, const ScanResult& cxx, size_t i) {
+  EXPECT_EQ(c.residual_rms, cxx.residual_rms) << i;
+  EXPECT_EQ(c.information_condition, cxx.information_condition) << i;
+  EXPECT_EQ(c.diverged, cxx.diverged ? 1 : 0) << i;
+  EXPECT_EQ(c.rejected, cxx.rejected ? 1 : 0) << i;
+  EXPECT_STREQ(c.divergence_reason, cxx.divergence_reason.c_str()) << i;
+  EXPECT_EQ(c.voxel_leaf, cxx.voxel_leaf) << i;
+  EXPECT_EQ(c.points_noise, cxx.points_noise) << i;
+  EXPECT_EQ(c.points_ground, cxx.points_ground) << i;
+  EXPECT_EQ(c.segmentation_skipped, cxx.segmentation_skipped ? 1 : 0) << i;
+  EXPECT_EQ(c.stable_matches, cxx.stable_matches) << i;
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(c.position_eigenvalues[k], cxx.position_eigenvalues[k]) << i;
+    EXPECT_EQ(c.rotation_eigenvalues[k], cxx.rotation_eigenvalues[k]) << i;
+  }
+  ExpectAxes(c.position_axes, cxx.position_axes, i);
+  ExpectAxes(c.rotation_axes, cxx.rotation_axes, i);
+  EXPECT_EQ(c.degenerate_position, cxx.degenerate_position) << i;
+  EXPECT_EQ(c.degenerate_rotation, cxx.degenerate_rotation) << i;
+}
+
+TEST(CApiOdometry, HealthFieldsAreTheEngines) {
+  ConfigPtr config = RobustConfig();
+  sextant_odometry* raw = nullptr;
+  ASSERT_EQ(sextant_odometry_create(config.get(), &raw), SEXTANT_OK) << LastError();
+  OdometryPtr odo(raw);
+  const std::vector<sextant_odometry_result> c = RunThroughC(odo.get());
+
+  auto engine = Odometry::Create(RobustCxxConfig(), Logger::Silent());
+  ASSERT_TRUE(engine);
+  std::vector<ScanResult> cxx;
+  Feed(
+      SyntheticInput(), [&](const ImuSample& s) { ASSERT_TRUE((*engine)->AddImu(s).ok()); },
+      [&](const Scan& s) {
+        ASSERT_TRUE((*engine)->AddScan(s).ok());
+        for (ScanResult r; (*engine)->PopResult(&r);) cxx.push_back(r);
+      });
+  for (ScanResult r; (*engine)->PopResult(&r);) cxx.push_back(r);
+  ASSERT_GE(c.size(), 5u);
+  ASSERT_EQ(c.size(), cxx.size());
+  bool leaf_moved = false;
+  bool constrained = false;
+  for (size_t i = 0; i < c.size(); ++i) {
+    ExpectSameHealth(c[i], cxx[i], i);
+    EXPECT_GT(c[i].voxel_leaf, 0.0) << i;
+    EXPECT_GE(c[i].processing_ns, 0) << i;
+    leaf_moved = leaf_moved || c[i].voxel_leaf != 0.3;
+    constrained = constrained || c[i].position_eigenvalues[2] > 0.0;
+  }
+  EXPECT_TRUE(leaf_moved) << "adaptive_voxel never moved the leaf: the test would not see a wrong field";
+  EXPECT_TRUE(constrained) << "no scan had position information";
+
+  sextant_odometry_counters counters;
+  std::memset(static_cast<void*>(&counters), kUntouched, sizeof counters);
+  counters.size = sizeof counters;
+  ASSERT_EQ(sextant_odometry_get_counters(odo.get(), &counters), SEXTANT_OK);
+  const OdometryCounters k = (*engine)->counters();
+  EXPECT_EQ(counters.imu_nonfinite, k.imu_nonfinite);
+  EXPECT_EQ(counters.imu_ignored, k.imu_ignored);
+  EXPECT_EQ(counters.imu_gaps, k.imu_gaps);
+  EXPECT_EQ(counters.scans_clock_mismatch, k.scans_clock_mismatch);
+  EXPECT_EQ(counters.scans_rejected, k.scans_rejected);
+  EXPECT_EQ(counters.divergences, k.divergences);
+  EXPECT_EQ(counters.reinitializations, k.reinitializations);
+  EXPECT_EQ(counters.scans_degenerate, k.scans_degenerate);
+  EXPECT_EQ(counters.scans_segmentation_skipped, k.scans_segmentation_skipped);
+  EXPECT_EQ(counters.points_noise, k.points_noise);
+}
+
+// A caller built against the first release passes its smaller struct: accepted, filled up to its
+// size with the same values a current caller gets, and not one byte beyond.
+TEST(CApiOdometry, FirstReleaseSizedStructsAreFilledOnlyAsFarAsTheirSize) {
+  static_assert(SEXTANT_ODOMETRY_RESULT_V1_SIZE < sizeof(sextant_odometry_result));
+  ConfigPtr config = RobustConfig();
+  sextant_odometry* raw = nullptr;
+  ASSERT_EQ(sextant_odometry_create(config.get(), &raw), SEXTANT_OK);
+  OdometryPtr full_odo(raw);
+  ASSERT_EQ(sextant_odometry_create(config.get(), &raw), SEXTANT_OK);
+  OdometryPtr old_odo(raw);
+  const std::vector<sextant_odometry_result> full = RunThroughC(full_odo.get());
+  const std::vector<sextant_odometry_result> old = RunThroughC(old_odo.get(), nullptr, SEXTANT_ODOMETRY_RESULT_V1_SIZE);
+  ASSERT_GE(full.size(), 5u);
+  ASSERT_EQ(old.size(), full.size());
+  const size_t head = offsetof(sextant_odometry_result, sequence);
+  for (size_t i = 0; i < full.size(); ++i) {
+    EXPECT_EQ(old[i].size, SEXTANT_ODOMETRY_RESULT_V1_SIZE);
+    const auto* o = reinterpret_cast<const unsigned char*>(&old[i]);
+    const auto* f = reinterpret_cast<const unsigned char*>(&full[i]);
+    EXPECT_EQ(std::memcmp(o + head, f + head, SEXTANT_ODOMETRY_RESULT_V1_SIZE - head), 0) << i;
+    size_t touched = 0;
+    for (size_t b = SEXTANT_ODOMETRY_RESULT_V1_SIZE; b < sizeof(sextant_odometry_result); ++b) {
+      touched += o[b] != kUntouched ? 1 : 0;
+    }
+    EXPECT_EQ(touched, 0u) << "bytes written past an old caller's struct, scan " << i;
+  }
+  // One byte short of the first release is refused.
+  sextant_odometry_result r{};
+  r.size = SEXTANT_ODOMETRY_RESULT_V1_SIZE - 1;
+  int has = 1;
+  EXPECT_EQ(sextant_odometry_pop_result(full_odo.get(), &r, &has), SEXTANT_INVALID_ARGUMENT);
+
+  sextant_odometry_counters counters;
+  std::memset(static_cast<void*>(&counters), kUntouched, sizeof counters);
+  counters.size = SEXTANT_ODOMETRY_COUNTERS_V1_SIZE;
+  ASSERT_EQ(sextant_odometry_get_counters(old_odo.get(), &counters), SEXTANT_OK) << LastError();
+  EXPECT_EQ(counters.scans, full.size());
+  const auto* bytes = reinterpret_cast<const unsigned char*>(&counters);
+  for (size_t b = SEXTANT_ODOMETRY_COUNTERS_V1_SIZE; b < sizeof counters; ++b) EXPECT_EQ(bytes[b], kUntouched) << b;
+  counters.size = SEXTANT_ODOMETRY_COUNTERS_V1_SIZE - 1;
+  EXPECT_EQ(sextant_odometry_get_counters(old_odo.get(), &counters), SEXTANT_INVALID_ARGUMENT);
 }
 
 TEST(CApiOdometry, MapExportIsTheEngineMapWithASizeQuery) {

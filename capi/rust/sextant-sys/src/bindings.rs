@@ -12,6 +12,12 @@ pub const SEXTANT_RECORDING_IMU_PORT: u32 = 47800;
 pub const SEXTANT_RECORDING_METADATA_PORT: u32 = 47801;
 pub const SEXTANT_EVENT_SCAN: u32 = 0;
 pub const SEXTANT_EVENT_IMU: u32 = 1;
+pub const SEXTANT_LIVE_SCAN_POSE: u32 = 0;
+pub const SEXTANT_LIVE_IMU_POSE: u32 = 1;
+pub const SEXTANT_LIVE_LIDAR_LOST: u32 = 2;
+pub const SEXTANT_LIVE_LIDAR_BACK: u32 = 3;
+pub const SEXTANT_LIVE_IMU_LOST: u32 = 4;
+pub const SEXTANT_LIVE_IMU_BACK: u32 = 5;
 pub type __uint8_t = std::os::raw::c_uchar;
 pub type __uint16_t = std::os::raw::c_ushort;
 pub type __int32_t = std::os::raw::c_int;
@@ -1898,12 +1904,29 @@ pub struct sextant_odometry_result {
     pub information_eigenvalues: [f64; 6usize],
     pub map_points: u64,
     pub deskewed_count: usize,
+    pub residual_rms: f64,
+    pub information_condition: f64,
+    pub diverged: i32,
+    pub rejected: i32,
+    pub divergence_reason: *const std::os::raw::c_char,
+    pub voxel_leaf: f64,
+    pub points_noise: u32,
+    pub points_ground: u32,
+    pub segmentation_skipped: i32,
+    pub stable_matches: u32,
+    pub position_eigenvalues: [f64; 3usize],
+    pub position_axes: [f64; 9usize],
+    pub rotation_eigenvalues: [f64; 3usize],
+    pub rotation_axes: [f64; 9usize],
+    pub degenerate_position: u32,
+    pub degenerate_rotation: u32,
+    pub processing_ns: i64,
 }
 #[test]
 fn bindgen_test_layout_sextant_odometry_result() {
     assert_eq!(
         ::std::mem::size_of::<sextant_odometry_result>(),
-        4936usize,
+        5200usize,
         concat!("Size of: ", stringify!(sextant_odometry_result))
     );
     assert_eq!(
@@ -2251,6 +2274,295 @@ fn bindgen_test_layout_sextant_odometry_result() {
         );
     }
     test_field_deskewed_count();
+    fn test_field_residual_rms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).residual_rms) as usize - ptr as usize
+            },
+            4936usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(residual_rms)
+            )
+        );
+    }
+    test_field_residual_rms();
+    fn test_field_information_condition() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).information_condition) as usize - ptr as usize
+            },
+            4944usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(information_condition)
+            )
+        );
+    }
+    test_field_information_condition();
+    fn test_field_diverged() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).diverged) as usize - ptr as usize
+            },
+            4952usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(diverged)
+            )
+        );
+    }
+    test_field_diverged();
+    fn test_field_rejected() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).rejected) as usize - ptr as usize
+            },
+            4956usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(rejected)
+            )
+        );
+    }
+    test_field_rejected();
+    fn test_field_divergence_reason() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).divergence_reason) as usize - ptr as usize
+            },
+            4960usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(divergence_reason)
+            )
+        );
+    }
+    test_field_divergence_reason();
+    fn test_field_voxel_leaf() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).voxel_leaf) as usize - ptr as usize
+            },
+            4968usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(voxel_leaf)
+            )
+        );
+    }
+    test_field_voxel_leaf();
+    fn test_field_points_noise() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).points_noise) as usize - ptr as usize
+            },
+            4976usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(points_noise)
+            )
+        );
+    }
+    test_field_points_noise();
+    fn test_field_points_ground() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).points_ground) as usize - ptr as usize
+            },
+            4980usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(points_ground)
+            )
+        );
+    }
+    test_field_points_ground();
+    fn test_field_segmentation_skipped() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).segmentation_skipped) as usize - ptr as usize
+            },
+            4984usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(segmentation_skipped)
+            )
+        );
+    }
+    test_field_segmentation_skipped();
+    fn test_field_stable_matches() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).stable_matches) as usize - ptr as usize
+            },
+            4988usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(stable_matches)
+            )
+        );
+    }
+    test_field_stable_matches();
+    fn test_field_position_eigenvalues() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).position_eigenvalues) as usize - ptr as usize
+            },
+            4992usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(position_eigenvalues)
+            )
+        );
+    }
+    test_field_position_eigenvalues();
+    fn test_field_position_axes() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).position_axes) as usize - ptr as usize
+            },
+            5016usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(position_axes)
+            )
+        );
+    }
+    test_field_position_axes();
+    fn test_field_rotation_eigenvalues() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).rotation_eigenvalues) as usize - ptr as usize
+            },
+            5088usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(rotation_eigenvalues)
+            )
+        );
+    }
+    test_field_rotation_eigenvalues();
+    fn test_field_rotation_axes() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).rotation_axes) as usize - ptr as usize
+            },
+            5112usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(rotation_axes)
+            )
+        );
+    }
+    test_field_rotation_axes();
+    fn test_field_degenerate_position() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).degenerate_position) as usize - ptr as usize
+            },
+            5184usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(degenerate_position)
+            )
+        );
+    }
+    test_field_degenerate_position();
+    fn test_field_degenerate_rotation() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).degenerate_rotation) as usize - ptr as usize
+            },
+            5188usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(degenerate_rotation)
+            )
+        );
+    }
+    test_field_degenerate_rotation();
+    fn test_field_processing_ns() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).processing_ns) as usize - ptr as usize
+            },
+            5192usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(processing_ns)
+            )
+        );
+    }
+    test_field_processing_ns();
 }
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
@@ -2262,12 +2574,22 @@ pub struct sextant_odometry_counters {
     pub scans_before_init: u64,
     pub scans_out_of_order: u64,
     pub scans_without_matches: u64,
+    pub imu_nonfinite: u64,
+    pub imu_ignored: u64,
+    pub imu_gaps: u64,
+    pub scans_clock_mismatch: u64,
+    pub scans_rejected: u64,
+    pub divergences: u64,
+    pub reinitializations: u64,
+    pub scans_degenerate: u64,
+    pub scans_segmentation_skipped: u64,
+    pub points_noise: u64,
 }
 #[test]
 fn bindgen_test_layout_sextant_odometry_counters() {
     assert_eq!(
         ::std::mem::size_of::<sextant_odometry_counters>(),
-        56usize,
+        136usize,
         concat!("Size of: ", stringify!(sextant_odometry_counters))
     );
     assert_eq!(
@@ -2394,6 +2716,176 @@ fn bindgen_test_layout_sextant_odometry_counters() {
         );
     }
     test_field_scans_without_matches();
+    fn test_field_imu_nonfinite() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_nonfinite) as usize - ptr as usize
+            },
+            56usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(imu_nonfinite)
+            )
+        );
+    }
+    test_field_imu_nonfinite();
+    fn test_field_imu_ignored() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_ignored) as usize - ptr as usize
+            },
+            64usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(imu_ignored)
+            )
+        );
+    }
+    test_field_imu_ignored();
+    fn test_field_imu_gaps() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_gaps) as usize - ptr as usize
+            },
+            72usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(imu_gaps)
+            )
+        );
+    }
+    test_field_imu_gaps();
+    fn test_field_scans_clock_mismatch() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_clock_mismatch) as usize - ptr as usize
+            },
+            80usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(scans_clock_mismatch)
+            )
+        );
+    }
+    test_field_scans_clock_mismatch();
+    fn test_field_scans_rejected() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_rejected) as usize - ptr as usize
+            },
+            88usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(scans_rejected)
+            )
+        );
+    }
+    test_field_scans_rejected();
+    fn test_field_divergences() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).divergences) as usize - ptr as usize
+            },
+            96usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(divergences)
+            )
+        );
+    }
+    test_field_divergences();
+    fn test_field_reinitializations() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).reinitializations) as usize - ptr as usize
+            },
+            104usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(reinitializations)
+            )
+        );
+    }
+    test_field_reinitializations();
+    fn test_field_scans_degenerate() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_degenerate) as usize - ptr as usize
+            },
+            112usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(scans_degenerate)
+            )
+        );
+    }
+    test_field_scans_degenerate();
+    fn test_field_scans_segmentation_skipped() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_segmentation_skipped) as usize - ptr as usize
+            },
+            120usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(scans_segmentation_skipped)
+            )
+        );
+    }
+    test_field_scans_segmentation_skipped();
+    fn test_field_points_noise() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).points_noise) as usize - ptr as usize
+            },
+            128usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(points_noise)
+            )
+        );
+    }
+    test_field_points_noise();
 }
 extern "C" {
     pub fn sextant_odometry_create(
@@ -2455,6 +2947,967 @@ extern "C" {
         xyz: *mut f32,
         capacity: usize,
         count: *mut usize,
+    ) -> sextant_status;
+}
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct sextant_live {
+    _unused: [u8; 0],
+}
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct sextant_live_options {
+    pub size: usize,
+    pub udp: *const *const std::os::raw::c_char,
+    pub udp_count: usize,
+    pub imu: *const *const std::os::raw::c_char,
+    pub imu_count: usize,
+    pub interface: *const std::os::raw::c_char,
+    pub filter: *const std::os::raw::c_char,
+    pub decode: *const sextant_capture_options,
+    pub record_path: *const std::os::raw::c_char,
+    pub max_queued_scans: u32,
+    pub max_queued_imu: u32,
+    pub receive_buffer_mb: u32,
+    pub imu_rate_poses: i32,
+    pub lidar_timeout_ns: i64,
+    pub imu_timeout_ns: i64,
+}
+#[test]
+fn bindgen_test_layout_sextant_live_options() {
+    assert_eq!(
+        ::std::mem::size_of::<sextant_live_options>(),
+        104usize,
+        concat!("Size of: ", stringify!(sextant_live_options))
+    );
+    assert_eq!(
+        ::std::mem::align_of::<sextant_live_options>(),
+        8usize,
+        concat!("Alignment of ", stringify!(sextant_live_options))
+    );
+    fn test_field_size() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).size) as usize - ptr as usize
+            },
+            0usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(size)
+            )
+        );
+    }
+    test_field_size();
+    fn test_field_udp() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).udp) as usize - ptr as usize
+            },
+            8usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(udp)
+            )
+        );
+    }
+    test_field_udp();
+    fn test_field_udp_count() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).udp_count) as usize - ptr as usize
+            },
+            16usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(udp_count)
+            )
+        );
+    }
+    test_field_udp_count();
+    fn test_field_imu() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu) as usize - ptr as usize
+            },
+            24usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(imu)
+            )
+        );
+    }
+    test_field_imu();
+    fn test_field_imu_count() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_count) as usize - ptr as usize
+            },
+            32usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(imu_count)
+            )
+        );
+    }
+    test_field_imu_count();
+    fn test_field_interface() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).interface) as usize - ptr as usize
+            },
+            40usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(interface)
+            )
+        );
+    }
+    test_field_interface();
+    fn test_field_filter() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).filter) as usize - ptr as usize
+            },
+            48usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(filter)
+            )
+        );
+    }
+    test_field_filter();
+    fn test_field_decode() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).decode) as usize - ptr as usize
+            },
+            56usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(decode)
+            )
+        );
+    }
+    test_field_decode();
+    fn test_field_record_path() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).record_path) as usize - ptr as usize
+            },
+            64usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(record_path)
+            )
+        );
+    }
+    test_field_record_path();
+    fn test_field_max_queued_scans() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).max_queued_scans) as usize - ptr as usize
+            },
+            72usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(max_queued_scans)
+            )
+        );
+    }
+    test_field_max_queued_scans();
+    fn test_field_max_queued_imu() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).max_queued_imu) as usize - ptr as usize
+            },
+            76usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(max_queued_imu)
+            )
+        );
+    }
+    test_field_max_queued_imu();
+    fn test_field_receive_buffer_mb() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).receive_buffer_mb) as usize - ptr as usize
+            },
+            80usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(receive_buffer_mb)
+            )
+        );
+    }
+    test_field_receive_buffer_mb();
+    fn test_field_imu_rate_poses() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_rate_poses) as usize - ptr as usize
+            },
+            84usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(imu_rate_poses)
+            )
+        );
+    }
+    test_field_imu_rate_poses();
+    fn test_field_lidar_timeout_ns() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).lidar_timeout_ns) as usize - ptr as usize
+            },
+            88usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(lidar_timeout_ns)
+            )
+        );
+    }
+    test_field_lidar_timeout_ns();
+    fn test_field_imu_timeout_ns() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_options>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_timeout_ns) as usize - ptr as usize
+            },
+            96usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_options),
+                "::",
+                stringify!(imu_timeout_ns)
+            )
+        );
+    }
+    test_field_imu_timeout_ns();
+}
+extern "C" {
+    pub fn sextant_live_options_init(options: *mut sextant_live_options);
+}
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct sextant_live_output {
+    pub size: usize,
+    pub kind: i32,
+    pub pose: sextant_pose,
+    pub result: *const sextant_odometry_result,
+    pub deskewed: *const sextant_point,
+    pub deskewed_count: usize,
+    pub received_ns: i64,
+    pub latency_ms: f64,
+}
+#[test]
+fn bindgen_test_layout_sextant_live_output() {
+    assert_eq!(
+        ::std::mem::size_of::<sextant_live_output>(),
+        120usize,
+        concat!("Size of: ", stringify!(sextant_live_output))
+    );
+    assert_eq!(
+        ::std::mem::align_of::<sextant_live_output>(),
+        8usize,
+        concat!("Alignment of ", stringify!(sextant_live_output))
+    );
+    fn test_field_size() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).size) as usize - ptr as usize
+            },
+            0usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(size)
+            )
+        );
+    }
+    test_field_size();
+    fn test_field_kind() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).kind) as usize - ptr as usize
+            },
+            8usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(kind)
+            )
+        );
+    }
+    test_field_kind();
+    fn test_field_pose() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).pose) as usize - ptr as usize
+            },
+            16usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(pose)
+            )
+        );
+    }
+    test_field_pose();
+    fn test_field_result() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).result) as usize - ptr as usize
+            },
+            80usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(result)
+            )
+        );
+    }
+    test_field_result();
+    fn test_field_deskewed() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).deskewed) as usize - ptr as usize
+            },
+            88usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(deskewed)
+            )
+        );
+    }
+    test_field_deskewed();
+    fn test_field_deskewed_count() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).deskewed_count) as usize - ptr as usize
+            },
+            96usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(deskewed_count)
+            )
+        );
+    }
+    test_field_deskewed_count();
+    fn test_field_received_ns() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).received_ns) as usize - ptr as usize
+            },
+            104usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(received_ns)
+            )
+        );
+    }
+    test_field_received_ns();
+    fn test_field_latency_ms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_output>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).latency_ms) as usize - ptr as usize
+            },
+            112usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_output),
+                "::",
+                stringify!(latency_ms)
+            )
+        );
+    }
+    test_field_latency_ms();
+}
+pub type sextant_live_callback = ::std::option::Option<
+    unsafe extern "C" fn(user_data: *mut std::os::raw::c_void, output: *const sextant_live_output),
+>;
+extern "C" {
+    pub fn sextant_live_create(
+        options: *const sextant_live_options,
+        config: *const sextant_config,
+        live: *mut *mut sextant_live,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_destroy(live: *mut sextant_live);
+}
+extern "C" {
+    pub fn sextant_live_start(live: *mut sextant_live) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_poll(
+        live: *mut sextant_live,
+        timeout_ms: std::os::raw::c_int,
+        callback: sextant_live_callback,
+        user_data: *mut std::os::raw::c_void,
+        delivered: *mut usize,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_stop(live: *mut sextant_live) -> sextant_status;
+}
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct sextant_live_stats {
+    pub size: usize,
+    pub packets: u64,
+    pub late_packets: u64,
+    pub kernel_drops: u64,
+    pub truncated: u64,
+    pub interface_non_udp: u64,
+    pub scans: u64,
+    pub scans_dropped: u64,
+    pub scans_to_engine: u64,
+    pub imu_samples: u64,
+    pub imu_to_engine: u64,
+    pub imu_waits: u64,
+    pub max_queued_scans: u64,
+    pub lidar_losses: u64,
+    pub imu_losses: u64,
+    pub imu_disconnects: u64,
+    pub imu_reconnects: u64,
+    pub recorded: u64,
+    pub scan_poses: u64,
+    pub imu_poses: u64,
+    pub scan_latency_median_ms: f64,
+    pub scan_latency_p99_ms: f64,
+    pub imu_latency_median_ms: f64,
+    pub imu_latency_p99_ms: f64,
+}
+#[test]
+fn bindgen_test_layout_sextant_live_stats() {
+    assert_eq!(
+        ::std::mem::size_of::<sextant_live_stats>(),
+        192usize,
+        concat!("Size of: ", stringify!(sextant_live_stats))
+    );
+    assert_eq!(
+        ::std::mem::align_of::<sextant_live_stats>(),
+        8usize,
+        concat!("Alignment of ", stringify!(sextant_live_stats))
+    );
+    fn test_field_size() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).size) as usize - ptr as usize
+            },
+            0usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(size)
+            )
+        );
+    }
+    test_field_size();
+    fn test_field_packets() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).packets) as usize - ptr as usize
+            },
+            8usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(packets)
+            )
+        );
+    }
+    test_field_packets();
+    fn test_field_late_packets() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).late_packets) as usize - ptr as usize
+            },
+            16usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(late_packets)
+            )
+        );
+    }
+    test_field_late_packets();
+    fn test_field_kernel_drops() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).kernel_drops) as usize - ptr as usize
+            },
+            24usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(kernel_drops)
+            )
+        );
+    }
+    test_field_kernel_drops();
+    fn test_field_truncated() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).truncated) as usize - ptr as usize
+            },
+            32usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(truncated)
+            )
+        );
+    }
+    test_field_truncated();
+    fn test_field_interface_non_udp() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).interface_non_udp) as usize - ptr as usize
+            },
+            40usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(interface_non_udp)
+            )
+        );
+    }
+    test_field_interface_non_udp();
+    fn test_field_scans() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans) as usize - ptr as usize
+            },
+            48usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scans)
+            )
+        );
+    }
+    test_field_scans();
+    fn test_field_scans_dropped() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_dropped) as usize - ptr as usize
+            },
+            56usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scans_dropped)
+            )
+        );
+    }
+    test_field_scans_dropped();
+    fn test_field_scans_to_engine() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scans_to_engine) as usize - ptr as usize
+            },
+            64usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scans_to_engine)
+            )
+        );
+    }
+    test_field_scans_to_engine();
+    fn test_field_imu_samples() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_samples) as usize - ptr as usize
+            },
+            72usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_samples)
+            )
+        );
+    }
+    test_field_imu_samples();
+    fn test_field_imu_to_engine() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_to_engine) as usize - ptr as usize
+            },
+            80usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_to_engine)
+            )
+        );
+    }
+    test_field_imu_to_engine();
+    fn test_field_imu_waits() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_waits) as usize - ptr as usize
+            },
+            88usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_waits)
+            )
+        );
+    }
+    test_field_imu_waits();
+    fn test_field_max_queued_scans() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).max_queued_scans) as usize - ptr as usize
+            },
+            96usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(max_queued_scans)
+            )
+        );
+    }
+    test_field_max_queued_scans();
+    fn test_field_lidar_losses() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).lidar_losses) as usize - ptr as usize
+            },
+            104usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(lidar_losses)
+            )
+        );
+    }
+    test_field_lidar_losses();
+    fn test_field_imu_losses() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_losses) as usize - ptr as usize
+            },
+            112usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_losses)
+            )
+        );
+    }
+    test_field_imu_losses();
+    fn test_field_imu_disconnects() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_disconnects) as usize - ptr as usize
+            },
+            120usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_disconnects)
+            )
+        );
+    }
+    test_field_imu_disconnects();
+    fn test_field_imu_reconnects() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_reconnects) as usize - ptr as usize
+            },
+            128usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_reconnects)
+            )
+        );
+    }
+    test_field_imu_reconnects();
+    fn test_field_recorded() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).recorded) as usize - ptr as usize
+            },
+            136usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(recorded)
+            )
+        );
+    }
+    test_field_recorded();
+    fn test_field_scan_poses() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scan_poses) as usize - ptr as usize
+            },
+            144usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scan_poses)
+            )
+        );
+    }
+    test_field_scan_poses();
+    fn test_field_imu_poses() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_poses) as usize - ptr as usize
+            },
+            152usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_poses)
+            )
+        );
+    }
+    test_field_imu_poses();
+    fn test_field_scan_latency_median_ms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scan_latency_median_ms) as usize - ptr as usize
+            },
+            160usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scan_latency_median_ms)
+            )
+        );
+    }
+    test_field_scan_latency_median_ms();
+    fn test_field_scan_latency_p99_ms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).scan_latency_p99_ms) as usize - ptr as usize
+            },
+            168usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(scan_latency_p99_ms)
+            )
+        );
+    }
+    test_field_scan_latency_p99_ms();
+    fn test_field_imu_latency_median_ms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_latency_median_ms) as usize - ptr as usize
+            },
+            176usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_latency_median_ms)
+            )
+        );
+    }
+    test_field_imu_latency_median_ms();
+    fn test_field_imu_latency_p99_ms() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_live_stats>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).imu_latency_p99_ms) as usize - ptr as usize
+            },
+            184usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_live_stats),
+                "::",
+                stringify!(imu_latency_p99_ms)
+            )
+        );
+    }
+    test_field_imu_latency_p99_ms();
+}
+extern "C" {
+    pub fn sextant_live_stats_get(
+        live: *const sextant_live,
+        stats: *mut sextant_live_stats,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_counters(
+        live: *const sextant_live,
+        discards_only: std::os::raw::c_int,
+        counters: *mut sextant_counter,
+        capacity: usize,
+        count: *mut usize,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_port(
+        live: *const sextant_live,
+        index: usize,
+        port: *mut u16,
+    ) -> sextant_status;
+}
+extern "C" {
+    pub fn sextant_live_odometry_counters(
+        live: *const sextant_live,
+        counters: *mut sextant_odometry_counters,
     ) -> sextant_status;
 }
 pub type sextant_state_callback = ::std::option::Option<

@@ -167,7 +167,10 @@ unsafe extern "C" fn state_trampoline(user_data: *mut c_void, result: *const sys
                                       points: *const Point, count: usize) -> c_int {
     let state = &mut *(user_data as *mut (&mut StateFn<'_>, bool));
     let slice = if points.is_null() { &[][..] } else { std::slice::from_raw_parts(points, count) };
-    match catch_unwind(AssertUnwindSafe(|| (state.0)(&*result, slice))) {
+    // A copy without the C string pointer: a closure may keep the result beyond the call.
+    let mut copy = Box::new(*result);
+    let _ = crate::odometry::take_reason(&mut copy);
+    match catch_unwind(AssertUnwindSafe(|| (state.0)(&copy, slice))) {
         Ok(Flow::Continue) => 0,
         Ok(Flow::Stop) => 1,
         Err(_) => {
@@ -186,7 +189,7 @@ where
 {
     let p = c_string(path, "path")?;
     let o = c_options(options)?;
-    let mut counters = OdometryCounters { size: std::mem::size_of::<OdometryCounters>(), imu_samples: 0, imu_out_of_order: 0, scans: 0, scans_before_init: 0, scans_out_of_order: 0, scans_without_matches: 0 };
+    let mut counters = crate::odometry::zeroed_counters();
     let mut state: (&mut StateFn<'_>, bool) = (&mut on_result, false);
     let user_data = &mut state as *mut _ as *mut c_void;
     let status = unsafe {

@@ -11,7 +11,9 @@ use crate::ImuSample;
 
 /// A pose world <- body: `t_ns`, `rotation_wxyz` (unit quaternion), `position` (m).
 pub type Pose = sys::sextant_pose;
-/// The state at a scan end with the scan's health (see docs/c-api.md).
+/// The state at a scan end with the scan's health (see docs/c-api.md). Its `divergence_reason`
+/// pointer is always NULL on the Rust side (the C string would dangle after the next pop): use
+/// `Odometry::divergence_reason` (`run_capture`'s closure has the `diverged` flag only).
 pub type OdometryResult = sys::sextant_odometry_result;
 /// Counts of everything the engine discarded, by reason.
 pub type OdometryCounters = sys::sextant_odometry_counters;
@@ -19,6 +21,7 @@ pub type OdometryCounters = sys::sextant_odometry_counters;
 /// The engine. Send (it may move to another thread), not Sync (one thread drives it).
 pub struct Odometry {
     raw: NonNull<sys::sextant_odometry>,
+    last_reason: String, // divergence_reason of the last popped result
     _log: Option<LogFn>, // keeps the config's log closure alive as long as the engine calls it
 }
 
@@ -30,7 +33,11 @@ impl Odometry {
     pub fn new(config: &Config) -> Result<Odometry> {
         let mut raw = ptr::null_mut();
         check(unsafe { sys::sextant_odometry_create(config.as_ptr(), &mut raw) })?;
-        Ok(Odometry { raw: NonNull::new(raw).expect("odometry create gave NULL"), _log: config.log.clone() })
+        Ok(Odometry {
+            raw: NonNull::new(raw).expect("odometry create gave NULL"),
+            last_reason: String::new(),
+            _log: config.log.clone(),
+        })
     }
 
     /// Adds an IMU sample (time order).
@@ -50,7 +57,17 @@ impl Odometry {
         result.size = std::mem::size_of::<OdometryResult>();
         let mut has = 0;
         check(unsafe { sys::sextant_odometry_pop_result(self.raw.as_ptr(), &mut *result, &mut has) })?;
-        Ok((has != 0).then_some(result))
+        if has == 0 {
+            return Ok(None);
+        }
+        // SAFETY: engine-owned, valid until the next pop; copied now and the pointer cleared.
+        self.last_reason = unsafe { take_reason(&mut result) };
+        Ok(Some(result))
+    }
+
+    /// What diverged at the last popped result ("" when nothing did; see `OdometryResult::diverged`).
+    pub fn divergence_reason(&self) -> &str {
+        &self.last_reason
     }
 
     /// Drains the ready results.
@@ -101,10 +118,29 @@ impl Odometry {
 
     /// Discard counters.
     pub fn counters(&self) -> Result<OdometryCounters> {
-        let mut c = OdometryCounters { size: std::mem::size_of::<OdometryCounters>(), imu_samples: 0, imu_out_of_order: 0, scans: 0, scans_before_init: 0, scans_out_of_order: 0, scans_without_matches: 0 };
+        let mut c = zeroed_counters();
         check(unsafe { sys::sextant_odometry_get_counters(self.raw.as_ptr(), &mut c) })?;
         Ok(c)
     }
+}
+
+/// Counters with `size` set and every count 0.
+pub(crate) fn zeroed_counters() -> OdometryCounters {
+    // SAFETY: plain integers; all-zero is valid.
+    let mut c: OdometryCounters = unsafe { std::mem::zeroed() };
+    c.size = std::mem::size_of::<OdometryCounters>();
+    c
+}
+
+/// Copies the result's divergence reason and clears the pointer (which would dangle later).
+/// SAFETY: the pointer is NULL or a valid C string for the duration of the call.
+pub(crate) unsafe fn take_reason(result: &mut OdometryResult) -> String {
+    let reason = result.divergence_reason;
+    result.divergence_reason = ptr::null();
+    if reason.is_null() {
+        return String::new();
+    }
+    CStr::from_ptr(reason).to_string_lossy().into_owned()
 }
 
 impl Drop for Odometry {

@@ -85,9 +85,13 @@ fn odometry_over_a_recording_follows_the_motion() {
             Event::Imu(sample) => odometry.push_imu(&sample).unwrap(),
             Event::Scan(scan) => odometry.push_scan(&scan).unwrap(),
         }
-        for r in odometry.results() {
+        while let Some(r) = odometry.pop_result().unwrap() {
             map_size = r.map_points;
             poses.push((r.pose.t_ns, r.pose.position));
+            // Health (issue #11): the reason text lives in the engine, the pointer is cleared.
+            assert!(r.divergence_reason.is_null());
+            assert_eq!(odometry.divergence_reason().is_empty(), r.diverged == 0);
+            assert_eq!(r.voxel_leaf, 0.3);
         }
     }
     // The exported map is what the last result counted, finite, around the path.
@@ -104,7 +108,9 @@ fn odometry_over_a_recording_follows_the_motion() {
     let (initialized, reason) = odometry.initialized().unwrap();
     assert!(initialized, "{reason}");
     assert!(odometry.imu_pose().unwrap().t_ns >= poses.last().unwrap().0);
-    assert_eq!(odometry.counters().unwrap().scans as usize, poses.len());
+    let counters = odometry.counters().unwrap();
+    assert_eq!(counters.scans as usize, poses.len());
+    assert_eq!(counters.imu_ignored, 0); // appended counters are filled (not lidar_only)
 }
 
 #[test]
@@ -181,6 +187,11 @@ fn run_capture_calls_the_closure_per_result_and_can_stop() {
     let mut seen = Vec::new();
     let counters = run_capture(&recording, &CaptureOptions::default(), &config, |r, points| {
         assert_eq!(points.len(), r.deskewed_count);
+        // The health fields of issue #11 reach Rust (filter_size_surf 0.3, adaptive_voxel off).
+        assert_eq!(r.voxel_leaf, 0.3);
+        assert!(r.divergence_reason.is_null()); // cleared on the Rust side: it would dangle
+        assert!(r.degenerate_position <= 3 && r.degenerate_rotation <= 3);
+        assert!(r.position_eigenvalues[0] <= r.position_eigenvalues[2]);
         seen.push(r.pose.t_ns);
         Flow::Continue
     })

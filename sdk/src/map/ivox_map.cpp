@@ -1,6 +1,7 @@
 #include "map/ivox_map.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <utility>
 
@@ -32,12 +33,27 @@ CubeKey Add(const CubeKey& a, const CubeKey& b) { return {a.x + b.x, a.y + b.y, 
 
 }  // namespace
 
-IVoxMap::IVoxMap(const IVoxConfig& config) : config_(config), shell_(MakeShell(config.nearby)) {}
+IVoxMap::IVoxMap(const IVoxConfig& config)
+    : config_(config),
+      voxel_limit_(std::max<std::uint32_t>(1U, std::min<std::uint32_t>(config.max_points_per_voxel,
+                                                                       1U << 31U))),
+      shell_(MakeShell(config.nearby)) {}
 
 // ---------------------------------------------------------------- voxels and the LRU list
 
+CubeKey IVoxMap::KeyOf(std::uint32_t v) const { return CubeOf(Points(v)->p, config_.resolution); }
+
+const PackedEntry* IVoxMap::Points(std::uint32_t v) const {
+  const Voxel& vox = voxels_[v];
+  return pool_.Block(BlockClass(vox.count), vox.block);
+}
+PackedEntry* IVoxMap::Points(std::uint32_t v) {
+  const Voxel& vox = voxels_[v];
+  return pool_.Block(BlockClass(vox.count), vox.block);
+}
+
 std::uint32_t IVoxMap::FindVoxel(const CubeKey& key) const {
-  return index_.Find(key, [this](std::uint32_t v) -> const CubeKey& { return voxels_[v].key; });
+  return index_.Find(key, [this](std::uint32_t v) { return KeyOf(v); });
 }
 
 void IVoxMap::Unlink(std::uint32_t v) {
@@ -59,40 +75,89 @@ void IVoxMap::Touch(std::uint32_t v) {
   if (lru_tail_ == kNone) lru_tail_ = v;
 }
 
+// A new voxel gets one point slot right away (a voxel is never empty): the caller writes it.
 std::uint32_t IVoxMap::GetOrCreateVoxel(const CubeKey& key) {
   const std::uint32_t found = FindVoxel(key);
   if (found != kNone) return found;
-  std::uint32_t v = 0;
-  if (!free_slots_.empty()) {
-    v = free_slots_.back();
-    free_slots_.pop_back();
+  std::uint32_t v = free_head_;
+  if (v != kNone) {
+    free_head_ = voxels_[v].next;
+    --free_slots_;
   } else {
-    v = static_cast<std::uint32_t>(voxels_.size());
-    voxels_.emplace_back();
+    v = voxels_.Grow();
   }
-  Voxel& vox = voxels_[v];
-  vox.key = key;
-  vox.alive = true;
-  vox.prev = kNone;
-  vox.next = kNone;
-  index_.Insert(key, v);
-  Touch(v);
+  voxels_[v] = Voxel{pool_.Alloc(0), 0, kNone, kNone};
   return v;
 }
 
 void IVoxMap::RemoveVoxel(std::uint32_t v) {
+  const CubeKey key = KeyOf(v);
   Unlink(v);
+  index_.Erase(key, v);
   Voxel& vox = voxels_[v];
-  index_.Erase(vox.key, v);
-  point_count_ -= vox.points.size();
-  std::vector<MapEntry>().swap(vox.points);  // give the memory back
-  vox.alive = false;
-  free_slots_.push_back(v);
+  point_count_ -= vox.count;
+  pool_.Free(BlockClass(vox.count), vox.block);
+  vox = Voxel{0, 0, kNone, free_head_};
+  free_head_ = v;
+  ++free_slots_;
+}
+
+// Moves voxel v's first min(count, old count) points into a block of class BlockClass(count)
+// when the class changes. count >= 1.
+void IVoxMap::Resize(std::uint32_t v, std::uint32_t count) {
+  Voxel& vox = voxels_[v];
+  const std::uint32_t from = BlockClass(vox.count);
+  const std::uint32_t to = BlockClass(count);
+  if (from != to) {
+    const std::uint32_t block = pool_.Alloc(to);
+    const PackedEntry* src = pool_.Block(from, vox.block);
+    std::copy(src, src + std::min(count, vox.count), pool_.Block(to, block));
+    pool_.Free(from, vox.block);
+    vox.block = block;
+  }
+  vox.count = count;
+}
+
+// Free slots and blocks are reused first; once they outnumber the live ones (after big deletes)
+// everything is copied into fresh storage in slot order so the memory goes back to the system.
+// Slot order and the LRU order are kept, so nothing observable changes.
+void IVoxMap::MaybeCompact() {
+  const std::size_t live = index_.size();
+  const bool slots = free_slots_ >= ChunkedArray<Voxel>::kChunkSize && free_slots_ > live;
+  const std::size_t free_entries = pool_.FreeEntries();
+  const bool points = free_entries >= (std::size_t{1} << IVoxBlockPool::kChunkBits) &&
+                      free_entries > point_count_;
+  if (!slots && !points) return;
+  std::vector<std::uint32_t> remap(voxels_.size(), kNone);
+  ChunkedArray<Voxel> voxels;
+  IVoxBlockPool pool;
+  for (std::uint32_t v = 0; v < voxels_.size(); ++v) {
+    const Voxel& old = voxels_[v];
+    if (old.count == 0) continue;
+    remap[v] = voxels.Grow();
+    const std::uint32_t cls = BlockClass(old.count);
+    const std::uint32_t block = pool.Alloc(cls);
+    const PackedEntry* src = pool_.Block(cls, old.block);
+    std::copy(src, src + old.count, pool.Block(cls, block));
+    voxels[remap[v]] = Voxel{block, old.count, old.prev, old.next};
+  }
+  auto map = [&remap](std::uint32_t v) { return v == kNone ? kNone : remap[v]; };
+  for (std::uint32_t v = 0; v < voxels.size(); ++v) {
+    voxels[v].prev = map(voxels[v].prev);
+    voxels[v].next = map(voxels[v].next);
+  }
+  lru_head_ = map(lru_head_);
+  lru_tail_ = map(lru_tail_);
+  index_.RemapSlots(remap);
+  voxels_ = std::move(voxels);
+  pool_ = std::move(pool);
+  free_head_ = kNone;
+  free_slots_ = 0;
 }
 
 void IVoxMap::EvictOverBudget() {
   while (index_.size() > config_.capacity && lru_tail_ != kNone) {
-    counters_.evicted += voxels_[lru_tail_].points.size();
+    counters_.evicted += voxels_[lru_tail_].count;
     RemoveVoxel(lru_tail_);
   }
 }
@@ -101,13 +166,18 @@ void IVoxMap::EvictOverBudget() {
 
 bool IVoxMap::AddPoint(const MapEntry& e) {
   const std::uint32_t v = GetOrCreateVoxel(CubeOf(e.p, config_.resolution));
-  Voxel& vox = voxels_[v];
-  if (vox.points.size() >= config_.max_points_per_voxel) {
+  const std::uint32_t n = voxels_[v].count;
+  if (n >= voxel_limit_) {
     ++counters_.voxel_full_dropped;
-    if (vox.points.empty()) RemoveVoxel(v);
     return false;
   }
-  vox.points.push_back(e);
+  if (n == 0) {
+    index_.Insert(CubeOf(e.p, config_.resolution), v);
+    voxels_[v].count = 1;
+  } else {
+    Resize(v, n + 1);
+  }
+  Points(v)[n] = PackedEntry::From(e);
   ++point_count_;
   ++counters_.inserted;
   Touch(v);
@@ -136,12 +206,22 @@ void IVoxMap::ForEachVoxelIn(const Box& b, F&& f) const {
   };
   const double cells = span(lo.x, hi.x) * span(lo.y, hi.y) * span(lo.z, hi.z);
   if (cells > static_cast<double>(index_.size())) {
+    // Every point of a voxel lies within one voxel side of its first point, so "the first point
+    // is inside b grown by a side (and a margin for rounding, in double)" selects a superset of
+    // the voxels that hold points of b without computing a key (three divisions) per voxel.
+    const double m = static_cast<double>(config_.resolution) * 1.001;
+    const double lx = static_cast<double>(b.min.x) - m, hx = static_cast<double>(b.max.x) + m;
+    const double ly = static_cast<double>(b.min.y) - m, hy = static_cast<double>(b.max.y) + m;
+    const double lz = static_cast<double>(b.min.z) - m, hz = static_cast<double>(b.max.z) + m;
+    // Beyond 2^61 sides CubeIndex clamps (a voxel there may be huge): always a candidate.
+    const double far = 2305843009213693952.0 * static_cast<double>(config_.resolution);
     for (std::uint32_t v = 0; v < voxels_.size(); ++v) {  // slot order: deterministic
-      const Voxel& vox = voxels_[v];
-      if (vox.alive && vox.key.x >= lo.x && vox.key.x <= hi.x && vox.key.y >= lo.y &&
-          vox.key.y <= hi.y && vox.key.z >= lo.z && vox.key.z <= hi.z) {
-        f(v);
-      }
+      if (voxels_[v].count == 0) continue;
+      const MapPoint& p = Points(v)->p;
+      const double x = static_cast<double>(p.x), y = static_cast<double>(p.y);
+      const double z = static_cast<double>(p.z);
+      const bool clamped = std::abs(x) >= far || std::abs(y) >= far || std::abs(z) >= far;
+      if (clamped || (x >= lx && x <= hx && y >= ly && y <= hy && z >= lz && z <= hz)) f(v);
     }
     return;
   }
@@ -159,12 +239,15 @@ void IVoxMap::CollectCube(const CubeKey& key, float res, std::vector<MapEntry>& 
   out.clear();
   if (res == config_.resolution) {  // the cube is exactly one voxel
     const std::uint32_t v = FindVoxel(key);
-    if (v != kNone) out = voxels_[v].points;
+    if (v == kNone) return;
+    const PackedEntry* pts = Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) out.push_back(pts[i].Unpack());
     return;
   }
   ForEachVoxelIn(CubeSearchBox(key, res), [&](std::uint32_t v) {
-    for (const MapEntry& e : voxels_[v].points) {
-      if (CubeOf(e.p, res) == key) out.push_back(e);
+    const PackedEntry* pts = Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) {
+      if (CubeOf(pts[i].p, res) == key) out.push_back(pts[i].Unpack());
     }
   });
 }
@@ -175,18 +258,25 @@ std::size_t IVoxMap::DeleteWhere(const Box& b, const CubeKey* cube, float res,
   ForEachVoxelIn(b, [&](std::uint32_t v) { touched_.push_back(v); });
   std::size_t removed = 0;
   for (std::uint32_t v : touched_) {
-    std::vector<MapEntry>& pts = voxels_[v].points;
-    const auto before = pts.size();
-    pts.erase(std::remove_if(pts.begin(), pts.end(),
-                             [&](const MapEntry& e) {
-                               return InBox(b, e.p) && (cube == nullptr || CubeOf(e.p, res) == *cube) &&
-                                      (except == nullptr || e.id != *except);
-                             }),
-              pts.end());
-    removed += before - pts.size();
-    point_count_ -= before - pts.size();
-    if (pts.empty()) RemoveVoxel(v);
+    PackedEntry* pts = Points(v);
+    const std::uint32_t before = voxels_[v].count;
+    const std::uint32_t kept = static_cast<std::uint32_t>(
+        std::remove_if(pts, pts + before,
+                       [&](const PackedEntry& e) {
+                         return InBox(b, e.p) && (cube == nullptr || CubeOf(e.p, res) == *cube) &&
+                                (except == nullptr || e.id() != *except);
+                       }) -
+        pts);
+    removed += before - kept;
+    if (kept == 0) {
+      // remove_if wrote nothing (no point kept): pts[0] still names the voxel's key.
+      RemoveVoxel(v);  // (subtracts the voxel's count from point_count_)
+    } else if (kept != before) {
+      point_count_ -= before - kept;
+      Resize(v, kept);
+    }
   }
+  MaybeCompact();
   return removed;
 }
 
@@ -201,29 +291,31 @@ void IVoxMap::DownsampleVoxel(const CubeKey& key, const MapEntry& best) {
     return;
   }
   const float res = config_.resolution;
-  std::vector<MapEntry>& pts = voxels_[v].points;
-  std::size_t win = pts.size();  // pts.size(): the new point
+  const PackedEntry* pts = Points(v);
+  const std::uint32_t n = voxels_[v].count;
+  std::uint32_t win = n;  // n: the new point
   double wd = CubeCentreDist2(best.p, key, res);
-  for (std::size_t i = 0; i < pts.size(); ++i) {
+  for (std::uint32_t i = 0; i < n; ++i) {
     const double d = CubeCentreDist2(pts[i].p, key, res);
-    const PointId win_id = win == pts.size() ? best.id : pts[win].id;
-    if (d < wd || (d == wd && pts[i].id < win_id)) {
+    const PointId win_id = win == n ? best.id : pts[win].id();
+    if (d < wd || (d == wd && pts[i].id() < win_id)) {
       wd = d;
       win = i;
     }
   }
-  const std::size_t removed = win == pts.size() ? pts.size() : pts.size() - 1;
+  const std::uint32_t removed = win == n ? n : n - 1;
   counters_.downsample_replaced += removed;
   point_count_ -= removed;
-  if (win == pts.size()) {
-    pts.assign(1, best);
+  const PackedEntry keep = win == n ? PackedEntry::From(best) : pts[win];
+  Resize(v, 1);
+  Points(v)[0] = keep;
+  if (win == n) {
     ++point_count_;
     ++counters_.inserted;
     Touch(v);
     EvictOverBudget();
     return;
   }
-  if (pts.size() > 1) pts.assign(1, MapEntry{pts[win]});
   ++counters_.downsample_dropped;
 }
 
@@ -321,7 +413,9 @@ void IVoxMap::Knn(const MapPoint& query, std::size_t k, float max_dist,
   for (const CubeKey& off : shell_) {
     const std::uint32_t v = FindVoxel(Add(c, off));
     if (v == kNone) continue;
-    for (const MapEntry& e : voxels_[v].points) best.Offer(e.p, Dist2(query, e.p), e.id);
+    const PackedEntry* pts = Points(v);
+    const std::uint32_t n = voxels_[v].count;
+    for (std::uint32_t i = 0; i < n; ++i) best.Offer(pts[i].p, Dist2(query, pts[i].p), pts[i].id());
   }
 }
 
@@ -333,9 +427,10 @@ void IVoxMap::Radius(const MapPoint& query, float radius, std::vector<Neighbor>&
   const float m = radius * 1.001F + 1e-6F;
   const Box b{{query.x - m, query.y - m, query.z - m}, {query.x + m, query.y + m, query.z + m}};
   ForEachVoxelIn(b, [&](std::uint32_t v) {
-    for (const MapEntry& e : voxels_[v].points) {
-      const float d2 = Dist2(query, e.p);
-      if (d2 <= r2) out.push_back({e.p, d2, e.id});
+    const PackedEntry* pts = Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) {
+      const float d2 = Dist2(query, pts[i].p);
+      if (d2 <= r2) out.push_back({pts[i].p, d2, pts[i].id()});
     }
   });
   std::sort(out.begin(), out.end(), NeighborLess);
@@ -344,8 +439,9 @@ void IVoxMap::Radius(const MapPoint& query, float radius, std::vector<Neighbor>&
 void IVoxMap::BoxSearch(const Box& box, std::vector<MapEntry>& out) const {
   out.clear();
   ForEachVoxelIn(box, [&](std::uint32_t v) {
-    for (const MapEntry& e : voxels_[v].points) {
-      if (InBox(box, e.p)) out.push_back(e);
+    const PackedEntry* pts = Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) {
+      if (InBox(box, pts[i].p)) out.push_back(pts[i].Unpack());
     }
   });
   SortById(out);
@@ -354,31 +450,31 @@ void IVoxMap::BoxSearch(const Box& box, std::vector<MapEntry>& out) const {
 void IVoxMap::Flatten(std::vector<MapEntry>& out) const {
   out.clear();
   out.reserve(point_count_);
-  for (const Voxel& vox : voxels_) {
-    if (vox.alive) out.insert(out.end(), vox.points.begin(), vox.points.end());
+  for (std::uint32_t v = 0; v < voxels_.size(); ++v) {
+    const PackedEntry* pts = voxels_[v].count == 0 ? nullptr : Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) out.push_back(pts[i].Unpack());
   }
   SortById(out);
 }
 
 bool IVoxMap::Bounds(Box& out) const {
   bool any = false;
-  for (const Voxel& vox : voxels_) {
-    if (!vox.alive) continue;
-    for (const MapEntry& e : vox.points) {
-      if (!any) out = {e.p, e.p};
+  for (std::uint32_t v = 0; v < voxels_.size(); ++v) {
+    const PackedEntry* pts = voxels_[v].count == 0 ? nullptr : Points(v);
+    for (std::uint32_t i = 0; i < voxels_[v].count; ++i) {
+      const MapPoint& p = pts[i].p;
+      if (!any) out = {p, p};
       any = true;
-      out.min = {std::min(out.min.x, e.p.x), std::min(out.min.y, e.p.y), std::min(out.min.z, e.p.z)};
-      out.max = {std::max(out.max.x, e.p.x), std::max(out.max.y, e.p.y), std::max(out.max.z, e.p.z)};
+      out.min = {std::min(out.min.x, p.x), std::min(out.min.y, p.y), std::min(out.min.z, p.z)};
+      out.max = {std::max(out.max.x, p.x), std::max(out.max.y, p.y), std::max(out.max.z, p.z)};
     }
   }
   return any;
 }
 
 std::size_t IVoxMap::MemoryUsage() const {
-  std::size_t bytes = sizeof(*this) + voxels_.capacity() * sizeof(Voxel);
-  for (const Voxel& vox : voxels_) bytes += vox.points.capacity() * sizeof(MapEntry);
-  bytes += index_.Bytes();
-  bytes += free_slots_.capacity() * sizeof(std::uint32_t) + shell_.capacity() * sizeof(CubeKey);
+  std::size_t bytes = sizeof(*this) + voxels_.Bytes() + pool_.Bytes() + index_.Bytes();
+  bytes += shell_.capacity() * sizeof(CubeKey);
   bytes += hits_.capacity() * sizeof(MapEntry) + touched_.capacity() * sizeof(std::uint32_t);
   return bytes;
 }

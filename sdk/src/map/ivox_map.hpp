@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "map/chunked_array.hpp"
+#include "map/ivox_block_pool.hpp"
 #include "map/map_config.hpp"
 #include "map/map_geometry.hpp"
 #include "map/point_map.hpp"
@@ -19,6 +21,10 @@ namespace sextant::map {
 /// resolution). Radius, BoxSearch, deletes and downsampling are exact. The LRU order is the order
 /// of inserts into voxels (a linked list in operation order, never the clock); queries do not
 /// refresh it, so they stay const and concurrent.
+///
+/// Memory: a 16-byte slot per voxel, 20 bytes per point in pooled power-of-two blocks, 8-byte hash
+/// buckets at most 3/4 full; freed slots and blocks are compacted away once they outnumber the
+/// live ones.
 ///
 /// Thread-safety: as PointMap (const calls concurrently; writers exclusive). No threads.
 class IVoxMap final : public PointMap {
@@ -44,20 +50,28 @@ class IVoxMap final : public PointMap {
   std::size_t VoxelCount() const { return index_.size(); }
 
  private:
+  /// A voxel slot. Its points are the first `count` entries of block `block` of class
+  /// BlockClass(count) in pool_; count 0 marks a free slot (`next`: next free slot). The key is not
+  /// stored: a voxel is never empty and every point in it has CubeOf(p, resolution) == key.
   struct Voxel {
-    CubeKey key;
-    std::vector<MapEntry> points;
-    std::uint32_t prev = kNone;     // LRU list: towards more recent
-    std::uint32_t next = kNone;     // LRU list: towards less recent
-    bool alive = false;             // slot in use
+    std::uint32_t block = 0;
+    std::uint32_t count = 0;
+    std::uint32_t prev = kNone;  // LRU list: towards more recent
+    std::uint32_t next = kNone;  // LRU list: towards less recent (free slot: next free)
   };
+  static_assert(sizeof(Voxel) == 16, "16 bytes per voxel");
   static constexpr std::uint32_t kNone = 0xFFFFFFFFU;
 
+  CubeKey KeyOf(std::uint32_t v) const;
+  const PackedEntry* Points(std::uint32_t v) const;
+  PackedEntry* Points(std::uint32_t v);
   std::uint32_t FindVoxel(const CubeKey& key) const;
   std::uint32_t GetOrCreateVoxel(const CubeKey& key);
   void Touch(std::uint32_t v);
   void Unlink(std::uint32_t v);
   void RemoveVoxel(std::uint32_t v);
+  void Resize(std::uint32_t v, std::uint32_t count);
+  void MaybeCompact();
   void EvictOverBudget();
   bool AddPoint(const MapEntry& e);
   void DownsampleCube(const CubeKey& key, float res, const MapEntry& best);
@@ -69,10 +83,13 @@ class IVoxMap final : public PointMap {
   std::size_t DeleteWhere(const Box& b, const CubeKey* cube, float res, const PointId* except);
 
   IVoxConfig config_;
+  std::uint32_t voxel_limit_ = 1;  // max_points_per_voxel, at most 2^31 (the largest block class)
   std::vector<CubeKey> shell_;  // neighbour offsets, the centre first
   VoxelHash index_;  // key -> slot in voxels_
-  std::vector<Voxel> voxels_;
-  std::vector<std::uint32_t> free_slots_;
+  ChunkedArray<Voxel> voxels_;
+  IVoxBlockPool pool_;
+  std::uint32_t free_head_ = kNone;  // free voxel slots, linked through Voxel::next
+  std::size_t free_slots_ = 0;
   std::uint32_t lru_head_ = kNone;  // most recently inserted into
   std::uint32_t lru_tail_ = kNone;  // eviction candidate
   std::size_t point_count_ = 0;

@@ -51,13 +51,17 @@ struct CubeKey {
 };
 
 /// floor(v / res), clamped to +-2^62 so that huge or infinite box corners stay defined.
+/// The floor is truncation plus a correction, exact inside the clamp range: std::floor is a libm
+/// call on baseline x86-64 (no SSE4.1 round instruction) and the iVox computes this on every lookup.
 inline std::int64_t CubeIndex(float v, float res) {
   constexpr double kLimit = 4611686018427387904.0;  // 2^62
-  const double d = std::floor(static_cast<double>(v) / static_cast<double>(res));
+  const double d = static_cast<double>(v) / static_cast<double>(res);
   constexpr std::int64_t kLimitInt = std::int64_t{1} << 62;
+  // (floor(d) > -2^62 exactly when d > -2^62: doubles there are 1024 apart; likewise above.)
   if (!(d > -kLimit)) return -kLimitInt;
   if (!(d < kLimit)) return kLimitInt;
-  return static_cast<std::int64_t>(d);
+  const auto t = static_cast<std::int64_t>(d);  // toward zero; exact, |d| < 2^62
+  return static_cast<double>(t) > d ? t - 1 : t;
 }
 
 inline CubeKey CubeOf(const MapPoint& p, float res) {

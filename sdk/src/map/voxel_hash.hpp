@@ -1,8 +1,10 @@
 // The iVox voxel index: an open-addressing hash from a voxel's CubeKey to its slot in the owner's
 // voxel array. One 8-byte entry per bucket (a 32-bit hash tag and the slot), linear probing,
-// power-of-two size at most half full, backward-shift erase (no tombstones). The keys live in the
-// owner's voxels, so a lookup touches one bucket line and then the voxel it was going to read
-// anyway; std::unordered_map spent a heap node (~64 B) and a pointer chase per voxel.
+// power-of-two size at most 3/4 full, backward-shift erase (no tombstones). The keys are the
+// owner's (it may derive them from the voxel's points), so a lookup touches one bucket line and
+// then the voxel it was going to read anyway; std::unordered_map spent a heap node (~64 B) and a
+// pointer chase per voxel. At ~1 point per voxel the buckets are a third of the map's bytes, hence
+// 3/4 rather than 1/2: 11-21 B per voxel instead of 16-32, for ~2x longer (cache-line) probe runs.
 #pragma once
 
 #include <cstddef>
@@ -13,7 +15,8 @@
 
 namespace sextant::map {
 
-/// Hash index of voxel keys. `KeyOf` is a callable slot -> const CubeKey& (the owner's array).
+/// Hash index of voxel keys. `KeyOf` is a callable slot -> CubeKey (or const CubeKey&); it is
+/// called only for buckets whose 32-bit tag matches.
 /// Deterministic: no iteration API, so hash order can never leak into results.
 /// Thread-safety: const calls concurrently; modifications exclusive.
 class VoxelHash {
@@ -45,7 +48,7 @@ class VoxelHash {
 
   /// Adds `key` -> `slot`; `key` must be absent.
   void Insert(const CubeKey& key, std::uint32_t slot) {
-    if (2 * (count_ + 1) > buckets_.size()) Resize(buckets_.empty() ? 16 : 2 * buckets_.size());
+    if (4 * (count_ + 1) > 3 * buckets_.size()) Resize(buckets_.empty() ? 16 : 2 * buckets_.size());
     Place({static_cast<std::uint32_t>(Hash(key)), slot});
     ++count_;
   }
@@ -65,6 +68,13 @@ class VoxelHash {
     buckets_[b] = Bucket{};
     --count_;
     if (buckets_.size() > 16 && 8 * count_ < buckets_.size()) Resize(buckets_.size() / 2);
+  }
+
+  /// Renames every stored slot s to old_to_new[s] (the owner compacted its voxel array).
+  void RemapSlots(const std::vector<std::uint32_t>& old_to_new) {
+    for (Bucket& e : buckets_) {
+      if (e.slot != kNone) e.slot = old_to_new[e.slot];
+    }
   }
 
   std::size_t size() const { return count_; }

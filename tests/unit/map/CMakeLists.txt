@@ -4,6 +4,7 @@ sextant_add_gtest(sextant_map_test
   ikd_tree_test.cpp
   ivox_map_test.cpp
   map_config_test.cpp
+  map_geometry_test.cpp
   voxel_hash_test.cpp
   LIBS sextant::sdk)
 target_include_directories(sextant_map_test PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 #include <vector>
 
+#include "map/brute_force_map.hpp"
 #include "map/ikd_tree.hpp"
 #include "map/ivox_map.hpp"
 #include "map_test_support.hpp"
@@ -61,6 +63,110 @@ TEST(IVoxMap, MemoryIsReturnedWhenVoxelsEmpty) {
   std::printf("[ info ] iVox: %zu points, %.1f B/point; after 90%% delete %zu -> %zu bytes\n", n,
               static_cast<double>(full) / static_cast<double>(n), full, after);
   EXPECT_LT(after, full / 2);  // voxel slots and hash buckets stay; point storage goes
+}
+
+// A voxel's points live in a pooled block of the smallest power-of-two size that holds them: a
+// voxel grown to 100 points and shrunk point by point (moving between block classes both ways)
+// must hold exactly the expected points after every step, and give its blocks back at the end.
+TEST(IVoxMap, VoxelGrowsAndShrinksThroughBlockClasses) {
+  IVoxConfig c;
+  c.resolution = 1.0F;
+  c.max_points_per_voxel = 1000;
+  IVoxMap map(c);
+  BruteForceMap ref;
+  Rng rng(31);
+  std::vector<MapPoint> pts;
+  for (int i = 0; i < 100; ++i) {
+    pts.push_back({testing::Uniform(rng, 0.01F, 0.99F), testing::Uniform(rng, 0.01F, 0.99F), 0.5F});
+  }
+  std::vector<MapEntry> got;
+  std::vector<MapEntry> want;
+  for (const MapPoint& p : pts) {
+    map.Insert(&p, 1);
+    ref.Insert(&p, 1);
+    map.Flatten(got);
+    ref.Flatten(want);
+    ASSERT_TRUE(testing::SameEntries(got, want)) << got.size() << " points";
+  }
+  EXPECT_EQ(map.VoxelCount(), 1U);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const MapPoint& victim = pts[(i * 37) % pts.size()];  // 37 is coprime with 100: each once
+    EXPECT_EQ(map.DeletePoints(&victim, 1), 1U);
+    ref.DeletePoints(&victim, 1);
+    map.Flatten(got);
+    ref.Flatten(want);
+    ASSERT_TRUE(testing::SameEntries(got, want)) << got.size() << " points";
+    std::vector<Neighbor> nn;
+    std::vector<Neighbor> nn_ref;
+    map.Knn({0.5F, 0.5F, 0.5F}, 5, 1.0F, nn);
+    ref.Knn({0.5F, 0.5F, 0.5F}, 5, 1.0F, nn_ref);
+    ASSERT_TRUE(testing::SameNeighbors(nn, nn_ref));
+  }
+  EXPECT_EQ(map.VoxelCount(), 0U);
+  EXPECT_EQ(map.ValidSize(), 0U);
+}
+
+// Once freed voxel slots outnumber the live ones the map is compacted into fresh storage (slots
+// renumbered, hash buckets and LRU links remapped). The LRU order must survive it exactly.
+TEST(IVoxMap, CompactionKeepsTheLruOrderAndGivesMemoryBack) {
+  IVoxConfig c;
+  c.resolution = 1.0F;
+  c.capacity = 3000;
+  IVoxMap map(c);
+  auto at = [](int x, int y, float dx) {
+    return MapPoint{static_cast<float>(x) + dx, static_cast<float>(y) + 0.5F, 0.5F};
+  };
+  for (int x = 0; x < 3000; ++x) {
+    const MapPoint p = at(x, 0, 0.5F);
+    map.Insert(&p, 1);
+  }
+  for (int x = 0; x < 1000; x += 2) {  // LRU, oldest first: odd x < 1000, 1000..2999, even x < 1000
+    const MapPoint p = at(x, 0, 0.25F);
+    map.Insert(&p, 1);
+  }
+  const std::size_t full = map.MemoryUsage();
+  EXPECT_EQ(map.DeleteBox({{1200.0F, -1.0F, -1.0F}, {4000.0F, 1.0F, 1.0F}}), 1800U);
+  const std::size_t after = map.MemoryUsage();
+  EXPECT_LT(after, full) << "1800 freed slots outnumber 1200 live ones: compacted";
+  for (int x = 0; x < 2500; ++x) {  // 3700 voxels: the 700 oldest go
+    const MapPoint p = at(x, 10, 0.5F);
+    map.Insert(&p, 1);
+  }
+  EXPECT_EQ(map.VoxelCount(), 3000U);
+  EXPECT_EQ(map.Counters().evicted, 700U);  // odd x < 1000 (500 points) and 1000..1199 (200)
+  std::vector<MapEntry> old_points;
+  map.BoxSearch({{-1.0F, -1.0F, -1.0F}, {4000.0F, 1.0F, 1.0F}}, old_points);
+  ASSERT_EQ(old_points.size(), 1000U);
+  for (const MapEntry& e : old_points) {
+    const int x = static_cast<int>(e.p.x);
+    EXPECT_TRUE(x < 1000 && x % 2 == 0) << "voxel " << x << " should have been evicted";
+  }
+  std::printf("[ info ] iVox compaction: %zu -> %zu bytes\n", full, after);
+}
+
+// Beyond 2^61 voxel sides the cube index clamps, so one clamped voxel may span a huge range: box
+// search and box delete (which scan voxel slots for big boxes) must still find every point.
+TEST(IVoxMap, FarPointsInClampedVoxelsAreFoundAndDeleted) {
+  IVoxMap map;
+  BruteForceMap ref;
+  const std::vector<MapPoint> pts{{1e20F, 0, 0}, {3e38F, 0, 0}, {1e30F, 1e30F, -1e30F}, {0, 0, 0},
+                                  {2e20F, 0, 0}, {-3e38F, 5, 5}};
+  map.Insert(pts.data(), pts.size());
+  ref.Insert(pts.data(), pts.size());
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const Box right{{5e37F, -1, -1}, {kInf, 1, 1}};
+  std::vector<MapEntry> got;
+  std::vector<MapEntry> want;
+  map.BoxSearch(right, got);
+  ref.BoxSearch(right, want);
+  EXPECT_TRUE(testing::SameEntries(got, want));
+  EXPECT_EQ(got.size(), 1U);
+  const Box big{{1.5e20F, -kInf, -kInf}, {kInf, kInf, kInf}};
+  EXPECT_EQ(map.DeleteBox(big), ref.DeleteBox(big));
+  map.Flatten(got);
+  ref.Flatten(want);
+  EXPECT_TRUE(testing::SameEntries(got, want));
+  EXPECT_EQ(got.size(), 3U);
 }
 
 // The documented approximation: Knn only sees the neighbour shell. Measured against exact kNN on

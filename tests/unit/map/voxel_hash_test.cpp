@@ -78,6 +78,24 @@ TEST(VoxelHash, ExtremeKeysHashAndCompareExactly) {
   EXPECT_EQ(hash.Find({kBig, -kBig, 1}, key_of), VoxelHash::kNone);
 }
 
+// IVoxMap compacts its voxel array and renames the stored slots in place.
+TEST(VoxelHash, RemapSlotsRenamesEveryEntry) {
+  std::vector<CubeKey> keys;
+  for (std::int64_t i = 0; i < 300; ++i) keys.push_back({i, -i, i % 7});
+  VoxelHash hash;
+  for (std::uint32_t s = 0; s < keys.size(); ++s) hash.Insert(keys[s], s);
+  std::vector<std::uint32_t> remap(keys.size());
+  std::vector<CubeKey> renamed(keys.size());
+  for (std::uint32_t s = 0; s < keys.size(); ++s) {
+    remap[s] = static_cast<std::uint32_t>(keys.size()) - 1U - s;
+    renamed[remap[s]] = keys[s];
+  }
+  hash.RemapSlots(remap);
+  auto key_of = [&renamed](std::uint32_t s) { return renamed[s]; };  // by value, as IVoxMap's
+  for (std::uint32_t s = 0; s < keys.size(); ++s) EXPECT_EQ(hash.Find(keys[s], key_of), remap[s]);
+  EXPECT_EQ(hash.Find({1000, 0, 0}, key_of), VoxelHash::kNone);
+}
+
 // k up to KBest::kInline uses the stack buffer, larger k the output vector: both must equal the
 // first k of an exhaustive radius search (sorted by the same total order, computed without KBest).
 TEST(KBest, InlineAndHeapPathsEqualTheSortedRadiusPrefix) {

@@ -69,8 +69,8 @@ class LivePipelineImpl final : public LivePipeline {
   void ReceiveSockets(TimeNs round);
   void ReceiveInterface(TimeNs round);
   void ReceiveImu(TimeNs round);
-  void Process(std::vector<Packet>* released);
-  void Deliver(const TimedEvent& e);
+  void Process(std::vector<Packet>* released, TimeNs now);
+  void Deliver(const TimedEvent& e, TimeNs now);
   void Signal(LiveEvent::Kind kind, TimeNs now, const std::string& message);
   void CheckLoss(TimeNs now);
   void Finish();
@@ -91,7 +91,8 @@ class LivePipelineImpl final : public LivePipeline {
   std::vector<Packet> released_;
   std::vector<TimedEvent> events_;
   Status error_;                       // first receiving / recording error
-  TimeNs lidar_last_ = 0, imu_last_ = 0;
+  TimeNs lidar_last_ = 0;   // receive time of the newest LiDAR packet
+  TimeNs imu_arrival_ = 0;  // clock when the newest IMU sample reached the decoders (see Deliver)
   bool lidar_seen_ = false, imu_seen_ = false, lidar_lost_ = false, imu_lost_ = false;
   std::uint64_t interface_non_udp_ = 0, recorded_ = 0, lidar_losses_ = 0, imu_losses_ = 0;
   std::uint64_t scans_ = 0, imu_samples_ = 0;
@@ -183,7 +184,7 @@ void LivePipelineImpl::Round() {
   ReceiveImu(round);
   released_.clear();
   merge_->Release(&released_);
-  Process(&released_);
+  Process(&released_, round);
   CheckLoss(round);
   Snapshot();
 }
@@ -233,7 +234,7 @@ void LivePipelineImpl::ReceiveImu(TimeNs round) {
   }
 }
 
-void LivePipelineImpl::Process(std::vector<Packet>* released) {
+void LivePipelineImpl::Process(std::vector<Packet>* released, TimeNs now) {
   for (const Packet& p : *released) {
     if (writer_) {
       const Status st = writer_->WritePacket(p);
@@ -255,17 +256,20 @@ void LivePipelineImpl::Process(std::vector<Packet>* released) {
       lidar_seen_ = true;
       lidar_last_ = p.time;
     }
-    for (const TimedEvent& e : events_) Deliver(e);
+    for (const TimedEvent& e : events_) Deliver(e, now);
   }
 }
 
-void LivePipelineImpl::Deliver(const TimedEvent& e) {
+// IMU liveness goes by when samples reach the decoders (`now`), not by their stamps: a device's
+// stamps come from its own clock mapped onto the host's and may trail the wall clock (a device
+// clock running slow, a burst after a stall) while samples keep coming.
+void LivePipelineImpl::Deliver(const TimedEvent& e, TimeNs now) {
   if (e.event.kind == CaptureEvent::Kind::kImu) {
-    if (imu_lost_) Signal(LiveEvent::Kind::kImuBack, e.received_ns, "IMU back after " +
-                              std::to_string(Seconds(e.received_ns - imu_last_)) + " s");
+    if (imu_lost_) Signal(LiveEvent::Kind::kImuBack, now, "IMU back after " +
+                              std::to_string(Seconds(now - imu_arrival_)) + " s");
     imu_lost_ = false;
     imu_seen_ = true;
-    imu_last_ = e.received_ns;
+    imu_arrival_ = now;
     ++imu_samples_;
   } else {
     ++scans_;
@@ -291,11 +295,11 @@ void LivePipelineImpl::CheckLoss(TimeNs now) {
     Signal(LiveEvent::Kind::kLidarLost, now, "no LiDAR packet for " +
                                                  std::to_string(Seconds(now - lidar_last_)) + " s");
   }
-  if (imu_seen_ && !imu_lost_ && now - imu_last_ > options_.imu_timeout_ns) {
+  if (imu_seen_ && !imu_lost_ && now - imu_arrival_ > options_.imu_timeout_ns) {
     imu_lost_ = true;
     ++imu_losses_;
     Signal(LiveEvent::Kind::kImuLost, now, "no IMU sample for " +
-                                               std::to_string(Seconds(now - imu_last_)) + " s");
+                                               std::to_string(Seconds(now - imu_arrival_)) + " s");
   }
 }
 
@@ -309,13 +313,13 @@ void LivePipelineImpl::Finish() {
   ReceiveImu(now);
   released_.clear();
   merge_->ReleaseAll(&released_);
-  Process(&released_);
+  Process(&released_, now);
   events_.clear();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     decoder_->Flush(now, &events_);
   }
-  for (const TimedEvent& e : events_) Deliver(e);
+  for (const TimedEvent& e : events_) Deliver(e, now);
   if (writer_) {
     const Status st = writer_->Close();
     if (!st.ok()) Fail(st.WithContext("recording " + options_.record_path));

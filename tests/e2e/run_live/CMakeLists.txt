@@ -10,3 +10,11 @@ foreach(case IN ITEMS equal silence drops)
   set_tests_properties(e2e.run_live.${case} PROPERTIES LABELS "e2e;cli" TIMEOUT 180 SKIP_RETURN_CODE 77
                        RUN_SERIAL TRUE)
 endforeach()
+
+# A serial IMU (a pty playing a still Xsens behind a symlink) unplugged and plugged back during
+# a live run fed by `sextant replay --to`.
+sextant_add_gtest(sextant_run_live_imu_replug_test run_live_imu_replug_test.cpp LABELS "e2e;cli")
+target_link_libraries(sextant_run_live_imu_replug_test PRIVATE util)  # openpty
+target_compile_definitions(sextant_run_live_imu_replug_test PRIVATE
+  SEXTANT_CLI="$<TARGET_FILE:sextant_cli>" SEXTANT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(sextant_run_live_imu_replug_test sextant_cli)

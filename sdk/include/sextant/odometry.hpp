@@ -141,7 +141,7 @@ struct ScanResult {
   // Robustness methods (docs/robustness.md); zero / false when the method is off.
   double voxel_leaf = 0.0;          ///< m: leaf the scan was downsampled with
   std::uint32_t points_noise = 0;   ///< dropped by range_image_filter: clusters too small (dust)
-  std::uint32_t points_ground = 0;  ///< labelled ground by range_image_filter (kept)
+  std::uint32_t points_ground = 0;  ///< labelled ground by range_image_filter or ground_weight (kept)
   bool segmentation_skipped = false;  ///< range_image_filter on but the scan has < 8 rings (Livox)
   std::uint32_t stable_matches = 0;   ///< stability_weighting: matches whose neighbourhood is stable
   /// Degeneracy at the last iterate: ascending eigenvalues of the position 3×3 block of HᵀR⁻¹H

@@ -8,6 +8,14 @@
 #           SIGINT wrote every output.
 #  silence: the LiDAR stops for 1.5 s while the IMU goes on: the run reports the loss and the
 #           return, stays up, and produces poses after the gap.
+#  drops:   a replay far faster than real time into a one-scan queue: every scan accounted for.
+#  livox_avia, livox_mid360: a simulated Livox capture (points and the built-in IMU on their two
+#           ports) re-emitted into a live run with the Livox model options. With
+#           --time-source device the live trajectory is byte-identical to an offline run of the
+#           original capture (see the case for why), and to an offline run of its own recording.
+#  interface: the same Mid-360 stream taken from the loopback interface with libpcap
+#           (--interface lo --filter) instead of sockets; identical to offline as above. Skipped
+#           (exit 77) when the process may not capture (needs root or CAP_NET_RAW).
 set -u
 case_name=$1 sextant=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -19,14 +27,18 @@ imu_port=$(( lidar_port + 1 ))
 settings=(--model VLP-16 --set extrinsic_T=0,0,0 --set extrinsic_R=1,0,0,0,1,0,0,0,1
           --set acc_cov=0.001024 --set gyr_cov=2.38e-5 --set b_acc_cov=3.6e-5 --set b_gyr_cov=1.6e-7)
 
-simulate() {  # seconds
-  "$sextant" sim -q --scene office --sensor vlp16 --motion handheld --duration "$1" --seed 3 --rate 400 \
+simulate() {  # seconds [sensor]
+  "$sextant" sim -q --scene office --sensor "${2:-vlp16}" --motion handheld --duration "$1" --seed 3 --rate 400 \
     --extrinsic 0,0,0,0,0,0 -o sim.pcap --ground-truth gt.tum >sim.out 2>&1 || fail "sim: $(cat sim.out)"
 }
 
 start_live() {  # extra args...
-  "$sextant" run --live --udp 127.0.0.1:$lidar_port --imu udp:127.0.0.1:$imu_port "${settings[@]}" \
-    --trajectory live.tum --health live.csv --map live.ply --png live.png "$@" >live.out 2>live.err &
+  start_live_from --udp 127.0.0.1:$lidar_port --imu udp:127.0.0.1:$imu_port "${settings[@]}" "$@"
+}
+
+start_live_from() {  # sources and settings...
+  "$sextant" run --live "$@" --trajectory live.tum --health live.csv --map live.ply --png live.png \
+    >live.out 2>live.err &
   live=$!
   for _ in $(seq 100); do grep -q "receiving" live.err 2>/dev/null && return; sleep 0.1; done
   fail "live run did not start"
@@ -44,6 +56,39 @@ replay() {  # args...: every stream to a port of the live run, or to the discard
 }
 
 field() { sed -n "s/.*$1 \([0-9][0-9]*\).*/\1/p" live.err | head -1; }
+
+# Livox: the sensor's two destination ports (points, built-in IMU) and its model name.
+livox_ports() { case $1 in avia) echo "56001 56002 Avia" ;; mid360) echo "56301 56401 Mid-360" ;; esac; }
+
+# A live run of a Livox capture on device time against offline runs: nothing dropped, the same
+# scans, and the trajectory byte-identical to an offline run of the original capture and of the
+# live run's own recording. Exact because a Livox packet carries the sensor's own (PTP-synced, in
+# the simulator) timestamp, and with --time-source device that, not the kernel receive time, is
+# every point's and IMU sample's time: live and offline decode the same times, cut the same 100 ms
+# windows and feed the engine the same scans and samples. (With capture times the windows fall at
+# another phase of the receive clock: measured 61 live vs 60 offline scans on 6 s of Mid-360.)
+check_livox_equal() {  # label
+  grep -q " 0 dropped (queue full)" live.err || fail "scans dropped"
+  grep -q "kernel drops 0," live.err || fail "kernel drops"
+  grep -q "lidar: Livox stream .* time source: device" live.err || fail "not decoded as Livox on device time"
+  grep -q "imu: livox" live.err || fail "the Livox IMU was not used"
+  [[ -s live.tum && -s live.csv && -s live.ply && -s live.png ]] || fail "SIGINT did not leave every output"
+  "$sextant" run -q sim.pcap "${settings[@]}" --time-source device --trajectory off.tum >off.out 2>&1 ||
+    fail "offline: $(cat off.out)"
+  live_scans=$(sed -n 's/.*scans: \([0-9]*\) assembled.*/\1/p' live.err)
+  off_scans=$(sed -n 's/.*scans: \([0-9]*\) decoded.*/\1/p' off.out)
+  [[ -n $live_scans && $live_scans -eq $off_scans ]] || fail "scans: live $live_scans, offline $off_scans"
+  [[ -s off.tum ]] || fail "offline run produced no pose"
+  cmp -s live.tum off.tum || fail "live and offline trajectories differ ($(wc -l <live.tum) vs $(wc -l <off.tum) poses)"
+  "$sextant" run -q rec.pcap "${settings[@]}" --trajectory rec.tum >rec.out 2>&1 || fail "offline on recording: $(cat rec.out)"
+  cmp -s live.tum rec.tum || fail "live and offline-on-recording trajectories differ"
+  echo "$1 ok: $(wc -l <live.tum) poses identical to offline, $live_scans scans"
+}
+
+livox_settings() {  # model
+  settings=(--model "$1" --set extrinsic_T=0,0,0 --set extrinsic_R=1,0,0,0,1,0,0,0,1
+            --set acc_cov=0.001024 --set gyr_cov=2.38e-5 --set b_acc_cov=3.6e-5 --set b_gyr_cov=1.6e-7)
+}
 
 case $case_name in
 equal)
@@ -126,6 +171,37 @@ drops)
   kernel=$(sed -n 's/.*kernel drops \([0-9]*\),.*/\1/p' live.err)
   [[ $kernel -gt 0 || $imu_decoded -eq 1600 ]] || fail "$imu_decoded IMU samples of 1600 without kernel drops"
   echo "drops ok: $assembled scans, $dropped dropped, kernel drops $kernel"
+  ;;
+livox_avia | livox_mid360)
+  sensor=${case_name#livox_}
+  read -r points_port livox_imu_port model < <(livox_ports "$sensor")
+  livox_settings "$model"
+  simulate 5 "$sensor"
+  start_live_from --udp 127.0.0.1:$lidar_port --udp 127.0.0.1:$imu_port "${settings[@]}" --time-source device \
+    --record rec.pcap --max-queued-scans 1000
+  replay --port-map $points_port:$lidar_port --port-map $livox_imu_port:$imu_port
+  stop_live
+  check_livox_equal "$case_name"
+  ;;
+interface)
+  # May this process capture? A short libpcap capture on lo says; only a permission error skips.
+  if ! "$sextant" record -o probe.pcap --interface lo --filter "udp port 9" --duration 0.2 >probe.out 2>&1; then
+    if grep -qiE "permission|not permitted|EPERM|CAP_NET_RAW" probe.out; then
+      echo "SKIP: no permission to capture on lo (needs root or CAP_NET_RAW): $(cat probe.out)"
+      exit 77
+    fi
+    fail "capture probe on lo: $(cat probe.out)"
+  fi
+  read -r points_port livox_imu_port model < <(livox_ports mid360)
+  livox_settings "$model"
+  simulate 5 mid360
+  # Nothing listens on the two ports: the datagrams are taken off the interface, not a socket.
+  start_live_from --interface lo --filter "udp and (dst port $lidar_port or dst port $imu_port)" "${settings[@]}" \
+    --time-source device --record rec.pcap --max-queued-scans 1000
+  replay --port-map $points_port:$lidar_port --port-map $livox_imu_port:$imu_port
+  stop_live
+  grep -q "interface non-UDP 0," live.err || fail "non-UDP frames passed the filter"
+  check_livox_equal interface
   ;;
 *) fail "unknown case $case_name" ;;
 esac

@@ -1,5 +1,9 @@
 // sextant_imu_source_*: a live serial or HID IMU (drivers/imu_source.hpp) behind one handle, read
 // either by the caller (poll) or by a thread of the handle's own that calls back per sample.
+// Why not drivers/pipeline's LiveImuReader: it starts reading when it opens, turns samples into
+// IMU-record packets for the pipeline's merge and hands them over in batches (Drain), so poll
+// (reading on the caller's thread, no thread at all) and a callback on the reading thread itself,
+// per sample, as this ABI documents, would need a second thread and a re-decode in between.
 #include <time.h>
 
 #include <atomic>

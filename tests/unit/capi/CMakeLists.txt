@@ -7,6 +7,7 @@ sextant_add_gtest(sextant_capi_test
   capi_config_test.cpp
   capi_latency_histogram_test.cpp
   ${PROJECT_SOURCE_DIR}/capi/src/latency_histogram.cpp
+  capi_live_test.cpp
   capi_livox_test.cpp
   capi_odometry_test.cpp
   capi_recorder_test.cpp

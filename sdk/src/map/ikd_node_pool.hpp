@@ -25,8 +25,10 @@ struct IkdNode {
   std::uint32_t right = kNilNode;    ///< child with greater or equal coordinate on `axis`
   std::uint32_t id_lo = 0;           ///< low 32 bits of the point id
   std::uint16_t id_hi = 0;           ///< bits 32..47 of the point id
-  std::uint8_t axis = 0;             ///< split axis 0..2
+  std::uint8_t axis_bits = 0;        ///< split axis 0..2 | kEscapeLeft | kEscapeRight
   std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted | pack << kPackShift
+
+  std::uint8_t axis() const { return static_cast<std::uint8_t>(axis_bits & 3U); }
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -48,6 +50,11 @@ inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole s
 inline constexpr std::uint32_t kPackShift = 2;
 inline constexpr std::uint32_t kPackMax = 63;
 inline constexpr std::uint8_t kLabelMask = kNodeDeleted | kNodeTreeDeleted;
+// Escape bits (in axis_bits): the left / right child was linked after the build, outside this
+// node's block. A block scan reads these instead of comparing both child indices to the range.
+// Set whenever a child is linked outside a build (InsertAt); builds and copies write 0.
+inline constexpr std::uint8_t kEscapeLeft = 4U;
+inline constexpr std::uint8_t kEscapeRight = 8U;
 
 inline std::uint32_t IkdNode::pack() const { return static_cast<std::uint32_t>(flags) >> kPackShift; }
 inline void IkdNode::set_pack(std::uint32_t v) {
@@ -61,6 +68,10 @@ class IkdNodePool {
   static constexpr std::uint32_t kChunkBits = 10;
   static constexpr std::uint32_t kChunkSize = 1U << kChunkBits;
 
+  /// Whether nodes [first, first + count) lie in one chunk (then they are one plain array).
+  static bool OneChunk(std::uint32_t first, std::uint32_t count) {
+    return (first >> kChunkBits) == ((first + count - 1) >> kChunkBits);
+  }
   IkdNode& operator[](std::uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
   const IkdNode& operator[](std::uint32_t i) const {
     return chunks_[i >> kChunkBits][i & (kChunkSize - 1)];

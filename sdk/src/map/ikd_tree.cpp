@@ -132,7 +132,7 @@ std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
   node = IkdNode{};
   node.p = e[mid].p;
   node.set_id(e[mid].id);
-  node.axis = axes[mid];
+  node.axis_bits = axes[mid];
   node.set_pack(static_cast<std::uint32_t>(b - a));
   node.left = l;
   node.right = r;
@@ -267,6 +267,7 @@ std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
   to[i].left = l;
   to[i].right = r;
   to[i].set_pack(src.size);
+  to[i].axis_bits = src.axis();  // both children now inside the copy's block: no escapes
   return i;
 }
 
@@ -295,7 +296,7 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   leaf.range = {e.p, e.p};
   leaf.p = e.p;
   leaf.set_id(e.id);
-  leaf.axis = axis;
+  leaf.axis_bits = axis;
   leaf.set_pack(1);  // one node is trivially a block
   return i;
 }
@@ -321,7 +322,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
     ExpandByPoint(node.range, e.p);
-    const bool left = Coord(e.p, node.axis) < Coord(node.p, node.axis);
+    const bool left = Coord(e.p, node.axis()) < Coord(node.p, node.axis());
     const std::uint32_t child = left ? node.left : node.right;
     check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
     if (check) {
@@ -335,8 +336,9 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       }
     }
     if (child == kNilNode) {
-      const std::uint32_t leaf = NewLeaf(e, static_cast<std::uint8_t>((node.axis + 1) % 3));
+      const std::uint32_t leaf = NewLeaf(e, static_cast<std::uint8_t>((node.axis() + 1) % 3));
       (left ? node.left : node.right) = leaf;
+      node.axis_bits = static_cast<std::uint8_t>(node.axis_bits | (left ? kEscapeLeft : kEscapeRight));
       return;
     }
     n = child;
@@ -569,24 +571,39 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
 }
 
 // A block is an array in pre-order: offer every valid point in index order, no box tests; only
-// escapes (nodes inserted after the build, linked from outside the range) are walked as a tree.
-// A tree-deleted label covers its whole sub-tree: skip its block and escapes (flags below it are
-// stale by design).
+// escapes (nodes inserted after the build, linked from outside the range, marked by escape bits)
+// are walked as a tree. A tree-deleted label covers its whole sub-tree: skip its block and
+// escapes (flags below it are stale by design). A block inside one pool chunk is read through a
+// plain pointer (no chunk lookup per node).
 void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
-  const std::uint32_t end = n + pool_[n].pack();
-  for (std::uint32_t i = n; i < end;) {
-    const IkdNode& node = pool_[i];
-    const std::uint32_t pack = node.pack();
+  const std::uint32_t count = pool_[n].pack();
+  if (IkdNodePool::OneChunk(n, count)) {
+    KnnScanNodes(&pool_[n], count, q, best);
+    return;
+  }
+  for (std::uint32_t i = 0; i < count; ++i) {  // rare: the block straddles two chunks
+    KnnScanNodes(&pool_[n + i], 1, q, best);   // (one node at a time; its pack is ignored)
+    if ((pool_[n + i].flags & kNodeTreeDeleted) != 0) i += pool_[n + i].pack() - 1;
+  }
+}
+
+void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
+  if (c == kNilNode) return;
+  const IkdNode& child = pool_[c];
+  if (child.invalid != child.size && BoxDist2(child.range, q) <= best.Bound()) KnnRec(c, q, best);
+}
+
+void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
+                           KBest& best) const {
+  for (std::uint32_t i = 0; i < count;) {
+    const IkdNode& node = nodes[i];
     if ((node.flags & kNodeTreeDeleted) != 0) {
-      i += pack;
+      i += count == 1 ? 1U : node.pack();
       continue;
     }
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
-    for (const std::uint32_t c : {node.left, node.right}) {
-      if (c == kNilNode || (c > i && c < i + pack)) continue;
-      const IkdNode& child = pool_[c];
-      if (child.invalid != child.size && BoxDist2(child.range, q) <= best.Bound()) KnnRec(c, q, best);
-    }
+    if ((node.axis_bits & kEscapeLeft) != 0) KnnEscape(node.left, q, best);
+    if ((node.axis_bits & kEscapeRight) != 0) KnnEscape(node.right, q, best);
     ++i;
   }
 }
@@ -717,6 +734,13 @@ bool IkdTree::CheckPacked(std::uint32_t n) const {
     stack.pop_back();
     const std::uint32_t pack = pool_[i].pack();
     if (i != expect++ || pack == 0 || i + pack > end) return false;
+    const IkdNode& node = pool_[i];
+    // A child outside the range must carry its escape bit and one inside must not (it would be
+    // visited twice).
+    auto escape_ok = [&](std::uint32_t c, std::uint8_t bit) {
+      return c == kNilNode || ((c > i && c < i + pack) == ((node.axis_bits & bit) == 0));
+    };
+    if (!escape_ok(node.left, kEscapeLeft) || !escape_ok(node.right, kEscapeRight)) return false;
     for (const std::uint32_t c : {pool_[i].right, pool_[i].left}) {
       if (c != kNilNode && c > i && c < i + pack) stack.push_back(c);
     }

@@ -68,7 +68,7 @@ class IkdTree final : public PointMap {
   };
 
   /// Blocks up to this size are scanned as arrays by Knn.
-  static constexpr std::uint32_t kScanMaxSize = 48;
+  static constexpr std::uint32_t kScanMaxSize = 16;
   static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
 
   // Primitive operations (each followed by MaybeRebalance()).
@@ -89,6 +89,8 @@ class IkdTree final : public PointMap {
   std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
                               std::size_t a, std::size_t b, std::uint32_t first);
   void KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const;
+  void KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q, KBest& best) const;
+  void KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const;
   bool CheckPacked(std::uint32_t n) const;
 
   std::size_t HeightRec(std::uint32_t n) const;

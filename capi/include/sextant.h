@@ -569,7 +569,7 @@ typedef struct sextant_odometry_result {
   const char *divergence_reason;
   double voxel_leaf;                /**< m: leaf the scan was downsampled with (adaptive_voxel moves it) */
   uint32_t points_noise;            /**< range_image_filter: dropped as clusters too small (dust, spray) */
-  uint32_t points_ground;           /**< range_image_filter: labelled ground (kept) */
+  uint32_t points_ground;           /**< labelled ground by range_image_filter or ground_weight (kept) */
   int32_t segmentation_skipped;     /**< 1 when range_image_filter is on but the scan has < 8 rings */
   uint32_t stable_matches;          /**< stability_weighting: matches whose neighbourhood is stable */
   /** Ascending eigenvalues (m⁻²) of the position 3 × 3 block of the measurement information

@@ -577,7 +577,7 @@ typedef struct sextant_odometry_result {
   double position_eigenvalues[3];
   /** Unit axes of position_eigenvalues in the world frame: axis i is elements [3i, 3i+3). */
   double position_axes[9];
-  double rotation_eigenvalues[3];   /**< ascending eigenvalues (rad⁻²) of the rotation 3 × 3 block */
+  double rotation_eigenvalues[3];   /**< ascending, 0..1: each rotation direction's information as a share of what ideal normals at the points' lever arms would give (docs/robustness.md) */
   double rotation_axes[9];          /**< unit axes of rotation_eigenvalues (world frame), as position_axes */
   /** Unconstrained position directions (0-3): the first degenerate_position of position_axes
    *  have an eigenvalue below degeneracy_ratio × the block's largest. */

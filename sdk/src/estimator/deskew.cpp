@@ -30,8 +30,10 @@ Eigen::Vector3d RotateByExp(const Eigen::Vector3d& phi, const Eigen::Vector3d& v
   return v + a * c + b * phi.cross(c);
 }
 
-// One knot seen from the IMU frame at the scan end: a point p_imu(t) at τ after the knot maps to
-//   p_end = M·Exp(ω τ)·p_imu + c + V τ + A τ²   (M = R_endᵀR_k, c = R_endᵀ(p_k − p_end), ...).
+// One knot seen from the LiDAR frame at the scan end: a point p_imu(t) at τ after the knot maps to
+//   p_lidar_end = M·Exp(ω τ)·p_imu + c + V τ + A τ²
+// with M = R_ILᵀR_endᵀR_k, c = R_ILᵀ(R_endᵀ(p_k − p_end) − p_IL), V = R_ILᵀR_endᵀv_k, A = ½R_ILᵀR_endᵀa_k
+// (the extrinsic folded in per knot, not per point).
 struct EndFrameKnot {
   TimeNs t = 0;
   Eigen::Matrix3d m;
@@ -42,13 +44,14 @@ struct EndFrameKnot {
 };
 
 std::vector<EndFrameKnot> ToEndFrame(const std::vector<ImuKnot>& knots, const Eigen::Matrix3d& r_end,
-                                     const Eigen::Vector3d& p_end) {
+                                     const Eigen::Vector3d& p_end, const NavState& state) {
   std::vector<EndFrameKnot> out(knots.size());
-  const Eigen::Matrix3d r_end_t = r_end.transpose();
+  const Eigen::Matrix3d to_lidar = state.extrinsic_rotation.transpose() * r_end.transpose();
+  const Eigen::Matrix3d r_il = state.extrinsic_rotation.transpose();
   for (std::size_t i = 0; i < knots.size(); ++i) {
     const ImuKnot& k = knots[i];
-    out[i] = {k.t, r_end_t * k.rotation, r_end_t * (k.position - p_end), r_end_t * k.velocity,
-              0.5 * (r_end_t * k.accel_world), k.omega};
+    out[i] = {k.t, to_lidar * k.rotation, to_lidar * (k.position - p_end) - r_il * state.extrinsic_translation,
+              to_lidar * k.velocity, 0.5 * (to_lidar * k.accel_world), k.omega};
   }
   return out;
 }
@@ -73,21 +76,20 @@ void PoseAt(const std::vector<ImuKnot>& knots, TimeNs t, Eigen::Matrix3d* rotati
   *position = k.position + k.velocity * tau + 0.5 * k.accel_world * tau * tau;
 }
 
-std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots,
-                                        const NavState& state) {
-  std::vector<Eigen::Vector3f> out(scan.points.size());
+void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
+                std::vector<Eigen::Vector3f>* out) {
+  out->resize(scan.points.size());
   if (knots.empty()) {
     for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      out[i] = Eigen::Vector3f(scan.points[i].x, scan.points[i].y, scan.points[i].z);
+      (*out)[i] = Eigen::Vector3f(scan.points[i].x, scan.points[i].y, scan.points[i].z);
     }
-    return out;
+    return;
   }
   Eigen::Matrix3d r_end;
   Eigen::Vector3d p_end;
   PoseAt(knots, end_time, &r_end, &p_end);
-  const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end);
+  const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end, state);
   const Eigen::Matrix3d& r_li = state.extrinsic_rotation;
-  const Eigen::Matrix3d r_il = r_li.transpose();
   const Eigen::Vector3d& p_li = state.extrinsic_translation;
   std::size_t hint = 0;
   for (std::size_t i = 0; i < scan.points.size(); ++i) {
@@ -97,10 +99,15 @@ std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const
     const EndFrameKnot& k = end_knots[hint];
     const double tau = NsToSeconds(t - k.t);
     const Eigen::Vector3d imu_t = r_li * Eigen::Vector3d(pt.x, pt.y, pt.z) + p_li;
-    // Into the world at the point's time, back into the IMU frame at the end, into the LiDAR frame.
-    const Eigen::Vector3d imu_end = k.m * RotateByExp(k.omega * tau, imu_t) + k.c + (k.v + k.a * tau) * tau;
-    out[i] = (r_il * (imu_end - p_li)).cast<float>();
+    // Into the world at the point's time, then into the LiDAR frame at the end (one knot matrix).
+    (*out)[i] = (k.m * RotateByExp(k.omega * tau, imu_t) + k.c + (k.v + k.a * tau) * tau).cast<float>();
   }
+}
+
+std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots,
+                                        const NavState& state) {
+  std::vector<Eigen::Vector3f> out;
+  DeskewScan(scan, end_time, knots, state, &out);
   return out;
 }
 

@@ -32,5 +32,8 @@ void PoseAt(const std::vector<ImuKnot>& knots, TimeNs t, Eigen::Matrix3d* rotati
 /// same order; the scan's other fields are untouched.
 std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots,
                                         const NavState& state);
+/// The same into `out` (resized; its capacity is reused from scan to scan).
+void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
+                std::vector<Eigen::Vector3f>* out);
 
 }  // namespace sextant::estimator

@@ -177,6 +177,10 @@ class OdometryImpl final : public Odometry {
   Eigen::Vector3d good_omega_ = Eigen::Vector3d::Zero();
   int consecutive_divergences_ = 0;
   int consecutive_rejections_ = 0;
+  // Preprocessing buffers, reused scan after scan (their capacity settles at the largest scan).
+  Scan kept_;
+  std::vector<std::uint32_t> kept_index_;
+  std::vector<Eigen::Vector3f> deskewed_;
   std::vector<double> point_weights_;  // ground_weight: per matched point of the current scan
   // lidar_only: the body rate of the constant-velocity model and whether a scan was seen.
   Eigen::Vector3d cv_omega_ = Eigen::Vector3d::Zero();
@@ -386,12 +390,12 @@ std::vector<ImuKnot> OdometryImpl::PropagateTo(TimeNs t_end) {
 std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const std::vector<ImuKnot>& knots,
                                                       TimeNs t_end, ScanResult* result,
                                                       std::vector<std::uint32_t>* source) {
-  Scan kept;
+  Scan& kept = kept_;  // buffers kept across scans: no allocation per scan
   kept.start_time = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
   kept.end_time = t_end;
-  std::vector<std::uint32_t> kept_index;
-  kept.points.reserve(scan.points.size());
-  kept_index.reserve(scan.points.size());
+  kept.points.clear();
+  std::vector<std::uint32_t>& kept_index = kept_index_;
+  kept_index.clear();
   const double blind2 = config_.blind * config_.blind;
   decimator_.StartScan();
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
@@ -412,7 +416,8 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   }
   std::vector<std::uint8_t> ground;  // ground_weight: 1 per ground point of `kept`
   if (config_.range_image_filter || GroundWeighted()) DropNoise(&kept, &kept_index, result, &ground);
-  const std::vector<Eigen::Vector3f> deskewed = estimator::DeskewScan(kept, t_end, knots, state_);
+  std::vector<Eigen::Vector3f>& deskewed = deskewed_;
+  estimator::DeskewScan(kept, t_end, knots, state_, &deskewed);
   const std::vector<std::uint32_t> voxel = Downsample(deskewed, result);
   std::vector<Eigen::Vector3f> out;
   point_weights_.clear();

@@ -20,6 +20,13 @@ std::int64_t VoxelKey(std::int64_t x, std::int64_t y, std::int64_t z) {
   return (((x + kBias) & kMask) << 42) | (((y + kBias) & kMask) << 21) | ((z + kBias) & kMask);
 }
 
+// floor(v) as an integer for finite |v| < 2^62, without the libm call std::floor becomes on
+// x86-64's baseline ISA (no SSE4.1 round): the same value, a fraction of the cost per point.
+std::int64_t FloorToInt(float v) {
+  const auto i = static_cast<std::int64_t>(v);  // truncates toward zero
+  return static_cast<float>(i) > v ? i - 1 : i;
+}
+
 // The best point of each voxel: nearest its centre, ties to the lower index.
 bool Better(const Keyed& a, const Keyed& b) {
   if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
@@ -91,11 +98,13 @@ std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& p
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
-    const Eigen::Vector3f cell = (p / leaf).array().floor();
+    const Eigen::Vector3f scaled = p / leaf;
+    const std::int64_t cx = FloorToInt(scaled.x());
+    const std::int64_t cy = FloorToInt(scaled.y());
+    const std::int64_t cz = FloorToInt(scaled.z());
+    const Eigen::Vector3f cell(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz));
     const Eigen::Vector3f centre = (cell.array() + 0.5F) * leaf;
-    table.Offer({VoxelKey(static_cast<std::int64_t>(cell.x()), static_cast<std::int64_t>(cell.y()),
-                          static_cast<std::int64_t>(cell.z())),
-                 (p - centre).squaredNorm(), i});
+    table.Offer({VoxelKey(cx, cy, cz), (p - centre).squaredNorm(), i});
   }
   return table.SortedIndices();
 }

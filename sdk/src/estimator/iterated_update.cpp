@@ -10,14 +10,14 @@
 namespace sextant::estimator {
 namespace {
 
-// (J^κ)⁻¹ for δ = x̂^κ ⊟ x̂_k. A perturbation x̃ of the iterate moves the difference by
+// (J^κ)⁻¹·v for δ = x̂^κ ⊟ x̂_k. A perturbation x̃ of the iterate moves the difference by
 // (x̂^κ ⊞ x̃) ⊟ x̂_k ≈ δ + Jr⁻¹(δθ)·x̃ on the rotation blocks (identity elsewhere), so
 // J = blockdiag(Jr⁻¹(δθ), I, ...) and J⁻¹ = blockdiag(Jr(δθ), I, ...).
-StateMatrix InverseIterateJacobian(const StateVector& delta) {
-  StateMatrix j_inv = StateMatrix::Identity();
-  j_inv.block<3, 3>(kRot, kRot) = math::RightJacobian(delta.segment<3>(kRot));
-  j_inv.block<3, 3>(kExtRot, kExtRot) = math::RightJacobian(delta.segment<3>(kExtRot));
-  return j_inv;
+StateVector InverseIterateJacobianTimes(const StateVector& delta, const StateVector& v) {
+  StateVector out = v;
+  out.segment<3>(kRot) = math::RightJacobian(delta.segment<3>(kRot)) * v.segment<3>(kRot);
+  out.segment<3>(kExtRot) = math::RightJacobian(delta.segment<3>(kExtRot)) * v.segment<3>(kExtRot);
+  return out;
 }
 
 // The columns of H with a non-zero entry: point-to-plane rows touch only the pose (and
@@ -69,6 +69,77 @@ double ResidualRms(const Eigen::VectorXd& z) {
   return std::sqrt(sum / static_cast<double>(z.size()));
 }
 
+// At most kDof rows / columns, on the stack (no heap per iterate).
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kDof, kDof + 1>;
+using TallMatrix = Eigen::Matrix<double, kDof, Eigen::Dynamic, 0, kDof, kDof + 1>;
+
+// Rows / columns where the information has a non-zero entry (the pose, with the extrinsic when
+// it is estimated; degeneracy remapping stays inside the pose blocks).
+std::vector<Eigen::Index> ActiveIndices(const StateMatrix& hth) {
+  std::vector<Eigen::Index> active;
+  for (Eigen::Index c = 0; c < kDof; ++c) {
+    if ((hth.col(c).array() != 0.0).any()) active.push_back(c);
+  }
+  return active;
+}
+
+// J⁻¹ P J⁻ᵀ with J⁻¹ = blockdiag(Jr(δθ), I, ..., Jr(δθ_LI), I): only the two rotation row and
+// column blocks change.
+StateMatrix TransformCovariance(const StateVector& delta, const StateMatrix& p) {
+  const Eigen::Matrix3d jr = math::RightJacobian(delta.segment<3>(kRot));
+  const Eigen::Matrix3d jr_ext = math::RightJacobian(delta.segment<3>(kExtRot));
+  StateMatrix c = p;
+  c.middleRows<3>(kRot) = jr * p.middleRows<3>(kRot);
+  c.middleRows<3>(kExtRot) = jr_ext * p.middleRows<3>(kExtRot);
+  const Eigen::Matrix<double, kDof, 3> rot_cols = c.middleCols<3>(kRot);
+  const Eigen::Matrix<double, kDof, 3> ext_cols = c.middleCols<3>(kExtRot);
+  c.middleCols<3>(kRot) = rot_cols * jr.transpose();
+  c.middleCols<3>(kExtRot) = ext_cols * jr_ext.transpose();
+  return c;
+}
+
+// K·H and K·z for K = (A + P⁻¹)⁻¹HᵀR⁻¹, A = HᵀR⁻¹H zero outside the active set S. Woodbury with
+// P_S = P·S, P_SS = SᵀPS, A_S = SᵀAS gives (A + P⁻¹)⁻¹S = P_S(I + A_S P_SS)⁻¹ (valid for a
+// singular A_S), so K·H = P_S(I + A_S P_SS)⁻¹A_S Sᵀ and K·z = P_S(I + A_S P_SS)⁻¹ b_S: one |S|×|S|
+// solve instead of inverting P and factoring the 24×24 information at every iterate.
+// `gain_cols` receives K·H's active columns (24×|S|).
+StateVector GainProducts(const StateMatrix& hth, const StateVector& htz, const StateMatrix& p,
+                         const std::vector<Eigen::Index>& active, TallMatrix* gain_cols) {
+  const auto n = static_cast<Eigen::Index>(active.size());
+  TallMatrix p_s(kDof, n);
+  SmallMatrix system(n, n);
+  SmallMatrix rhs(n, n + 1);
+  for (Eigen::Index j = 0; j < n; ++j) p_s.col(j) = p.col(active[static_cast<std::size_t>(j)]);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index ai = active[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < n; ++j) rhs(i, j) = hth(ai, active[static_cast<std::size_t>(j)]);
+    rhs(i, n) = htz(ai);
+  }
+  SmallMatrix p_ss(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) p_ss.row(i) = p_s.row(active[static_cast<std::size_t>(i)]);
+  system = SmallMatrix::Identity(n, n) + rhs.leftCols(n) * p_ss;
+  const SmallMatrix y = system.partialPivLu().solve(rhs);
+  *gain_cols = p_s * y.leftCols(n);
+  return p_s * y.col(n);
+}
+
+// (I − K·H)·v with K·H non-zero only in the active columns.
+StateVector ApplyOneMinusGain(const TallMatrix& gain_cols, const std::vector<Eigen::Index>& active, const StateVector& v) {
+  StateVector out = v;
+  for (std::size_t j = 0; j < active.size(); ++j) out -= gain_cols.col(static_cast<Eigen::Index>(j)) * v(active[j]);
+  return out;
+}
+
+// (I − K·H)·C likewise, symmetrized.
+StateMatrix PosteriorCovariance(const TallMatrix& gain_cols, const std::vector<Eigen::Index>& active, const StateMatrix& c) {
+  StateMatrix out = c;
+  for (std::size_t j = 0; j < active.size(); ++j) {
+    out.noalias() -= gain_cols.col(static_cast<Eigen::Index>(j)) * c.row(active[j]);
+  }
+  const StateMatrix symmetric = 0.5 * (out + out.transpose());  // a temporary: no aliasing
+  return symmetric;
+}
+
 }  // namespace
 
 double ConditionNumber(const Eigen::Matrix<double, 6, 1>& eigenvalues) {
@@ -86,7 +157,8 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
   const NavState prior = *x;
   const StateMatrix prior_covariance = *p;
   NavState iterate = prior;
-  StateMatrix gain_h = StateMatrix::Zero();  // K·H at the last iterate
+  std::vector<Eigen::Index> active;  // of the information at the last iterate
+  TallMatrix gain_cols(kDof, 0);     // K·H's active columns at the last iterate
   StateMatrix covariance = prior_covariance;
   for (int k = 0; k < options.max_iteration; ++k) {
     const MeasurementBatch batch = model(iterate);
@@ -100,14 +172,10 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
     report.degeneracy = AnalyzeDegeneracy(hth, options.degeneracy_ratio, options.degeneracy_lever_arms);
     if (options.degeneracy_remap) ProjectOntoConstrained(report.degeneracy, &hth, &htz);
     const StateVector delta = BoxMinus(iterate, prior);
-    const StateMatrix j_inv = InverseIterateJacobian(delta);
-    covariance = j_inv * prior_covariance * j_inv.transpose();
-    // (HᵀR⁻¹H + P⁻¹)⁻¹ via a Cholesky-based solve on the information matrix.
-    const StateMatrix information = hth + covariance.inverse();
-    const Eigen::LDLT<StateMatrix> solver(information);
-    gain_h = solver.solve(hth);                 // K·H
-    const StateVector k_z = solver.solve(htz);  // K·z
-    const StateVector step = -k_z - (StateMatrix::Identity() - gain_h) * j_inv * delta;
+    covariance = TransformCovariance(delta, prior_covariance);
+    active = ActiveIndices(hth);
+    const StateVector k_z = GainProducts(hth, htz, covariance, active, &gain_cols);
+    const StateVector step = -k_z - ApplyOneMinusGain(gain_cols, active, InverseIterateJacobianTimes(delta, delta));
     iterate = BoxPlus(iterate, step);
     report.iterations = k + 1;
     report.updated = true;
@@ -116,8 +184,7 @@ IteratedUpdateReport IteratedUpdate(const MeasurementModel& model, const Iterate
   }
   if (!report.updated) return report;  // too few measurements: keep the prior as it was
   *x = iterate;
-  *p = (StateMatrix::Identity() - gain_h) * covariance;
-  *p = 0.5 * (*p + p->transpose());
+  *p = PosteriorCovariance(gain_cols, active, covariance);
   return report;
 }
 

@@ -40,8 +40,8 @@ Room MakeRoom(const NavState& truth, std::mt19937_64& rng, bool only_floor) {
   return room;
 }
 
-MeasurementModel RoomModel(const Room& room) {
-  return [&room](const NavState& x) {
+MeasurementModel RoomModel(const Room& room, bool with_extrinsic = false) {
+  return [&room, with_extrinsic](const NavState& x) {
     MeasurementBatch batch;
     const auto m = static_cast<Eigen::Index>(room.points_lidar.size());
     batch.z.resize(m);
@@ -49,7 +49,7 @@ MeasurementModel RoomModel(const Room& room) {
     for (Eigen::Index j = 0; j < m; ++j) {
       const auto i = static_cast<std::size_t>(j);
       const PlaneResidual r = PointToPlaneResidual(
-          x, room.points_lidar[i], room.planes[static_cast<std::size_t>(room.plane_of_point[i])], false);
+          x, room.points_lidar[i], room.planes[static_cast<std::size_t>(room.plane_of_point[i])], with_extrinsic);
       batch.z(j) = r.z;
       batch.h.row(j) = r.h;
     }
@@ -130,6 +130,62 @@ TEST(IteratedUpdate, IsDeterministic) {
   IteratedUpdate(RoomModel(room), IteratedUpdateOptions{}, &b, &pb);
   EXPECT_EQ(a.position, b.position);  // bit-identical
   EXPECT_EQ(pa, pb);
+}
+
+// The update as FAST-LIO2's eq. 18 writes it, with dense 24×24 algebra: the reference for the
+// block-sparse (Woodbury) form the filter uses.
+void DenseIteratedUpdate(const MeasurementModel& model, int iterations, NavState* x, StateMatrix* p) {
+  const NavState prior = *x;
+  NavState iterate = prior;
+  StateMatrix gain_h = StateMatrix::Zero();
+  StateMatrix covariance = *p;
+  for (int k = 0; k < iterations; ++k) {
+    const MeasurementBatch batch = model(iterate);
+    const double w = 1.0 / IteratedUpdateOptions{}.default_variance;
+    const StateMatrix hth = w * batch.h.transpose() * batch.h;
+    const StateVector htz = w * batch.h.transpose() * batch.z;
+    const StateVector delta = BoxMinus(iterate, prior);
+    StateMatrix j_inv = StateMatrix::Identity();
+    j_inv.block<3, 3>(kRot, kRot) = math::RightJacobian(delta.segment<3>(kRot));
+    j_inv.block<3, 3>(kExtRot, kExtRot) = math::RightJacobian(delta.segment<3>(kExtRot));
+    covariance = j_inv * (*p) * j_inv.transpose();
+    const StateMatrix information_inverse = (hth + covariance.inverse()).inverse();
+    gain_h = information_inverse * hth;
+    const StateVector step = -information_inverse * htz - (StateMatrix::Identity() - gain_h) * j_inv * delta;
+    iterate = BoxPlus(iterate, step);
+  }
+  *x = iterate;
+  *p = (StateMatrix::Identity() - gain_h) * covariance;
+}
+
+TEST(IteratedUpdate, EqualsTheDenseInformationFormWithCorrelatedPriorAndExtrinsic) {
+  std::mt19937_64 rng(5);
+  const NavState truth = Truth();
+  const Room room = MakeRoom(truth, rng, false);
+  StateVector perturbation = StateVector::Zero();
+  perturbation.segment<3>(kRot) = Eigen::Vector3d(0.02, -0.03, 0.05);
+  perturbation.segment<3>(kPos) = Eigen::Vector3d(0.1, -0.05, 0.08);
+  perturbation.segment<3>(kExtRot) = Eigen::Vector3d(0.01, 0.0, -0.01);
+  const NavState prior = BoxPlus(truth, perturbation);
+  // A correlated prior: every block coupled to every other.
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  StateMatrix a;
+  for (int r = 0; r < kDof; ++r) {
+    for (int c = 0; c < kDof; ++c) a(r, c) = u(rng);
+  }
+  const StateMatrix prior_p = 1e-3 * (a * a.transpose()) + 1e-4 * StateMatrix::Identity();
+  IteratedUpdateOptions options;
+  options.convergence_epsilon = 0.0;  // run every iterate, as the reference does
+  options.max_iteration = 4;
+  NavState x = prior;
+  StateMatrix p = prior_p;
+  IteratedUpdate(RoomModel(room, true), options, &x, &p);
+  NavState x_ref = prior;
+  StateMatrix p_ref = prior_p;
+  DenseIteratedUpdate(RoomModel(room, true), 4, &x_ref, &p_ref);
+  EXPECT_LT(BoxMinus(x, x_ref).cwiseAbs().maxCoeff(), 1e-9) << BoxMinus(x, x_ref).transpose();
+  EXPECT_LT((p - p_ref).cwiseAbs().maxCoeff(), 1e-9 * p_ref.cwiseAbs().maxCoeff());
+  EXPECT_GT(BoxMinus(prior, x).norm(), 0.05);  // it did move: the comparison has teeth
 }
 
 }  // namespace

@@ -160,11 +160,13 @@ TEST(RunLiveImuReplug, ProcessStaysUpReportsLossAndReturnAndPosesContinue) {
   const int lidar_port = 30000 + static_cast<int>(::getpid() % 5000) * 2;
   auto still = std::make_unique<imu_test::XsensDeviceSimulator>(*first, imu_test::XsensSignal::kStill);
   const std::string settings = " --model VLP-16 --set extrinsic_T=0,0,0 --set extrinsic_R=1,0,0,0,1,0,0,0,1";
+  // A queue that never fills: a slow (sanitizer) build processes every scan late instead of
+  // dropping some.
   Child live(Cli() + " run --live --udp 127.0.0.1:" + std::to_string(lidar_port) + " --imu 'serial:" +
              device.string() + "?protocol=xsens&baud=921600'" + settings + " --trajectory " +
              (work / "live.tum").string() + " --imu-trajectory " + (work / "live_imu.tum").string() +
-             " --health " + (work / "live.csv").string() + " >" + (work / "live.out").string() + " 2>" +
-             (work / "live.err").string());
+             " --health " + (work / "live.csv").string() + " --max-queued-scans 1000 >" +
+             (work / "live.out").string() + " 2>" + (work / "live.err").string());
   ASSERT_TRUE(live.started());
   ASSERT_TRUE(WaitForText(work / "live.err", "receiving", seconds(30))) << ReadFile(work / "live.err");
 
@@ -198,7 +200,12 @@ TEST(RunLiveImuReplug, ProcessStaysUpReportsLossAndReturnAndPosesContinue) {
   EXPECT_GE(CountAfter(err, "imu lost "), 1) << err;
   EXPECT_GE(CountAfter(err, "imu disconnects "), 1) << err;
   EXPECT_GE(CountAfter(err, "reconnects "), 1) << err;
-  const double gap = std::stod(err.substr(err.find("IMU back after ") + 15));
+  // The longest reported gap (a loaded machine may add short ones): the device was away 1.2 s.
+  double gap = 0.0;
+  const std::string back = "IMU back after ";
+  for (std::size_t at = err.find(back); at != std::string::npos; at = err.find(back, at + 1)) {
+    gap = std::max(gap, std::stod(err.substr(at + back.size())));
+  }
   EXPECT_GT(gap, 1.0) << "the device was away for 1.2 s\n" << err;
   EXPECT_LT(gap, 10.0) << err;
 

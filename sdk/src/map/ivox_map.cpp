@@ -411,9 +411,13 @@ void IVoxMap::Knn(const MapPoint& query, std::size_t k, float max_dist,
   if (k == 0 || !IsFinite(query)) return;
   const CubeKey c = CubeOf(query, config_.resolution);
   for (const CubeKey& off : shell_) {
-    const std::uint32_t v = FindVoxel(Add(c, off));
+    // The key check reads the voxel's first point: keep its block for the scan.
+    const PackedEntry* pts = nullptr;
+    const std::uint32_t v = index_.Find(Add(c, off), [&](std::uint32_t s) {
+      pts = Points(s);
+      return CubeOf(pts->p, config_.resolution);
+    });
     if (v == kNone) continue;
-    const PackedEntry* pts = Points(v);
     const std::uint32_t n = voxels_[v].count;
     for (std::uint32_t i = 0; i < n; ++i) best.Offer(pts[i].p, Dist2(query, pts[i].p), pts[i].id());
   }

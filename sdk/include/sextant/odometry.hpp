@@ -21,7 +21,9 @@ namespace sextant {
 /// default, and SetOdometryOption sets any of them by that name.
 struct OdometryConfig {
   double blind = 0.5;                 ///< m: points nearer than this to the sensor are dropped
-  int point_filter_num = 1;           ///< keep every N-th point of a scan (1 = all)
+  /// Keep every N-th point of each ring / line (1 = all). 3 measured on the gate sequences
+  /// (docs/architecture.md): a third of the deskew and voxel work, APE within every gate.
+  int point_filter_num = 3;
   double det_range = 100.0;           ///< m: sensor range, used to move the local map
   double filter_size_surf = 0.5;      ///< m: voxel leaf of the scan downsampling before matching
   double filter_size_map = 0.5;       ///< m: on-map downsampling cube of inserted points

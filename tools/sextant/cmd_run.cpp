@@ -52,7 +52,8 @@ double MsSince(Clock::time_point t0) {
 struct RunState {
   std::unique_ptr<Odometry> odometry;
   std::vector<Pose> trajectory;
-  std::vector<Pose> imu_trajectory;
+  std::vector<Pose> imu_trajectory;  // only with --imu-trajectory: 64 B per IMU sample (46 MB/h at 200 Hz)
+  bool keep_imu_poses = false;
   std::optional<MapAccumulator> map;
   std::optional<HealthCsvWriter> health;
   std::vector<double> scan_ms;      // engine time per processed scan
@@ -112,7 +113,7 @@ void Feed(CaptureEvent& e, RunState* s) {
   }
   s->pending_ms += MsSince(t0);
   TakeResults(s);
-  if (e.kind == CaptureEvent::Kind::kImu && s->odometry->initialized()) {
+  if (s->keep_imu_poses && e.kind == CaptureEvent::Kind::kImu && s->odometry->initialized()) {
     s->imu_trajectory.push_back(s->odometry->imu_rate_pose());
   }
 }
@@ -232,6 +233,7 @@ int Run(const RunArgs& a, const GlobalOptions& g) {
   Result<std::unique_ptr<Odometry>> odometry = Odometry::Create(config, Logger({}, g.log_level));
   if (!odometry) return Fail(odometry.status().ToString());
   s.odometry = std::move(*odometry);
+  s.keep_imu_poses = !c.imu_trajectory.empty();
   if (!c.map.empty() || !c.png.empty()) s.map.emplace(c.map_voxel);
   if (!c.health.empty()) {
     Result<HealthCsvWriter> health = HealthCsvWriter::Open(c.health);

@@ -43,7 +43,8 @@ int Fail(const std::string& message, int code = kExitFailure) {
 struct LiveState {
   std::unique_ptr<Odometry> odometry;
   std::vector<Pose> trajectory;
-  std::vector<Pose> imu_trajectory;
+  std::vector<Pose> imu_trajectory;  // only with --imu-trajectory: 64 B per IMU sample (46 MB/h at 200 Hz)
+  bool keep_imu_poses = false;
   std::optional<MapAccumulator> map;
   std::optional<HealthCsvWriter> health;
   std::deque<std::pair<std::uint32_t, TimeNs>> waiting;  // scans fed: sequence, receive time
@@ -204,7 +205,7 @@ void Feed(const LiveEvent& e, LiveState* s) {
   TakeResults(s);
   if (e.data.kind == drivers::CaptureEvent::Kind::kImu && s->odometry->initialized()) {
     const Pose pose = s->odometry->imu_rate_pose();
-    s->imu_trajectory.push_back(pose);
+    if (s->keep_imu_poses) s->imu_trajectory.push_back(pose);
     if (s->imu_rate_poses) {
       PrintPose("imu", pose, s->jsonl);
       s->imu_latency_ms.push_back(MsBetween(e.received_ns, drivers::LiveClockNow()));
@@ -335,6 +336,7 @@ int RunLive(const RunCommonArgs& a, const LiveRunArgs& l, const GlobalOptions& g
   LiveState s;
   s.jsonl = l.pose_format == "jsonl";
   s.imu_rate_poses = l.imu_rate_poses;
+  s.keep_imu_poses = !a.imu_trajectory.empty();
   Result<std::unique_ptr<Odometry>> odometry = Odometry::Create(config, Logger({}, g.log_level));
   if (!odometry) return Fail(odometry.status().ToString());
   s.odometry = std::move(*odometry);

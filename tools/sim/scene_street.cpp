@@ -1,8 +1,12 @@
 // "street": an urban block loop of 1 km (300 m × 200 m of streets, 12 m wide, continuing past the
 // intersections), lined with buildings of random footprints and heights, lamp poles, trees and
-// parked cars; the route drives the loop's centre line at vehicle scale.
+// parked cars; the route drives the loop's centre line at vehicle scale. "long_street": the same
+// streets around a 4 km × 3 km block (a 14 km loop: 20 minutes at vehicle speed never come back
+// to the start, so the local map cube moves and bounds the map).
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "sim/scene_parts.hpp"
 #include "sim/scenes.hpp"
@@ -50,15 +54,13 @@ void LineStreetSide(Scene* scene, SimRandom* random, const Eigen::Vector2d& a, c
   }
 }
 
-}  // namespace
-
-std::unique_ptr<Scene> MakeStreetScene(std::uint64_t seed) {
-  auto scene = std::make_unique<Scene>("street", 5.0);
+// A block loop through `corners` (counter-clockwise), built into `scene`, with its route.
+std::unique_ptr<Scene> MakeBlockLoopScene(const char* name, std::uint64_t seed,
+                                          const std::vector<Eigen::Vector2d>& corners) {
+  auto scene = std::make_unique<Scene>(name, 5.0);
   SimRandom random(DeriveSeed(seed, 0x57EE7));
   scene->Emplace<HalfSpace>(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), material::kAsphalt);
-  // Block corners (street intersections); the streets run on beyond them by 60 m.
-  const std::vector<Eigen::Vector2d> corners = {{0.0, 0.0}, {300.0, 0.0}, {300.0, 200.0}, {0.0, 200.0}};
-  for (std::size_t i = 0; i < corners.size(); ++i) {
+  for (std::size_t i = 0; i < corners.size(); ++i) {  // the streets run on 60 m past each corner
     const Eigen::Vector2d& a = corners[i];
     const Eigen::Vector2d& b = corners[(i + 1) % corners.size()];
     const Eigen::Vector2d u = (b - a).normalized();
@@ -77,6 +79,16 @@ std::unique_ptr<Scene> MakeStreetScene(std::uint64_t seed) {
   route.ceiling_height = 5.0;
   scene->Finalize();
   return scene;
+}
+
+}  // namespace
+
+std::unique_ptr<Scene> MakeStreetScene(std::uint64_t seed) {
+  return MakeBlockLoopScene("street", seed, {{0.0, 0.0}, {300.0, 0.0}, {300.0, 200.0}, {0.0, 200.0}});
+}
+
+std::unique_ptr<Scene> MakeLongStreetScene(std::uint64_t seed) {
+  return MakeBlockLoopScene("long_street", seed, {{0.0, 0.0}, {4000.0, 0.0}, {4000.0, 3000.0}, {0.0, 3000.0}});
 }
 
 }  // namespace sextant::sim

@@ -3,7 +3,7 @@
 namespace sextant::sim {
 
 std::vector<std::string> SceneNames() {
-  return {"office", "corridor", "tunnel", "street", "field", "forest", "long_corridor"};
+  return {"office", "corridor", "tunnel", "street", "field", "forest", "long_corridor", "long_street"};
 }
 
 Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t seed) {
@@ -14,6 +14,7 @@ Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t se
   if (name == "field") return MakeFieldScene(seed);
   if (name == "forest") return MakeForestScene(seed);
   if (name == "long_corridor") return MakeLongCorridorScene(seed);
+  if (name == "long_street") return MakeLongStreetScene(seed);
   std::string names;
   for (const auto& n : SceneNames()) names += (names.empty() ? "" : ", ") + n;
   return Status(StatusCode::kInvalidArgument,

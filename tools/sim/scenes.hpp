@@ -13,8 +13,8 @@
 
 namespace sextant::sim {
 
-/// "office" (default), "corridor", "tunnel", "street", "field", "forest" or "long_corridor",
-/// finalized.
+/// "office" (default), "corridor", "tunnel", "street", "field", "forest", "long_corridor" or
+/// "long_street", finalized.
 /// kInvalidArgument (listing the names) for anything else.
 Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t seed);
 
@@ -29,5 +29,6 @@ std::unique_ptr<Scene> MakeStreetScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeFieldScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeForestScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeLongCorridorScene(std::uint64_t seed);
+std::unique_ptr<Scene> MakeLongStreetScene(std::uint64_t seed);
 
 }  // namespace sextant::sim

@@ -40,6 +40,7 @@ constexpr DoubleField kDoubles[] = {
     {"filter_size_surf", &OdometryConfig::filter_size_surf},
     {"filter_size_map", &OdometryConfig::filter_size_map},
     {"cube_side_length", &OdometryConfig::cube_side_length},
+    {"map_insert_spacing", &OdometryConfig::map_insert_spacing},
     {"acc_cov", &OdometryConfig::acc_cov},
     {"gyr_cov", &OdometryConfig::gyr_cov},
     {"b_acc_cov", &OdometryConfig::b_acc_cov},

@@ -28,6 +28,9 @@ struct OdometryConfig {
   double filter_size_surf = 0.5;      ///< m: voxel leaf of the scan downsampling before matching
   double filter_size_map = 0.5;       ///< m: on-map downsampling cube of inserted points
   double cube_side_length = 1000.0;   ///< m: side of the local map cube kept around the sensor
+  /// Map insert: a scan point is left out when the map already holds a point nearer than this
+  /// fraction of filter_size_map (0 = off: every cube a point lands in is filled, FAST-LIO's rule).
+  double map_insert_spacing = 0.0;
   std::string map_type = "ikd_tree";  ///< "ikd_tree" (exact) or "ivox" (hashed voxels)
   int max_iteration = 4;              ///< iterated update: iterations at most
   double acc_cov = 0.1;               ///< accelerometer noise variance per sample, (m/s²)²

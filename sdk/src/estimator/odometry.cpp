@@ -13,6 +13,7 @@
 #include "estimator/imu_propagation.hpp"
 #include "estimator/iterated_update.hpp"
 #include "estimator/local_map.hpp"
+#include "estimator/map_insert.hpp"
 #include "estimator/point_to_plane.hpp"
 #include "estimator/scan_matcher.hpp"
 #include "estimator/static_initializer.hpp"
@@ -459,7 +460,10 @@ void OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points) {
     world.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
   }
   for (const map::Box& box : cube_.Update(state_.position)) map_->DeleteBox(box);
-  map_->InsertDownsampled(world.data(), world.size(), static_cast<float>(config_.filter_size_map));
+  const auto cube = static_cast<float>(config_.filter_size_map);
+  const estimator::MapInsertOptions rule{cube, static_cast<float>(config_.map_insert_spacing * config_.filter_size_map)};
+  if (rule.min_spacing > 0.0F) world = estimator::SelectInsertPoints(world, *map_, rule, nullptr);
+  map_->InsertDownsampled(world.data(), world.size(), cube);
 }
 
 std::vector<ImuKnot> OdometryImpl::PredictConstantVelocity(TimeNs t_end) {

@@ -96,6 +96,7 @@ const std::vector<Entry>& Table() {
       Double("filter_size_surf", &OdometryConfig::filter_size_surf),
       Double("filter_size_map", &OdometryConfig::filter_size_map),
       Double("cube_side_length", &OdometryConfig::cube_side_length),
+      Double("map_insert_spacing", &OdometryConfig::map_insert_spacing),
       {"map_type",
        [](OdometryConfig* c, std::string_view v) {
          if (v != "ikd_tree" && v != "ivox") return BadValue("map_type", v, "ikd_tree or ivox");
@@ -164,6 +165,7 @@ Status ValidateOdometryConfig(const OdometryConfig& c) {
       Require(c.filter_size_surf >= 0, "filter_size_surf", ">= 0"),
       Require(c.filter_size_map >= 0, "filter_size_map", ">= 0"),
       Require(c.cube_side_length > 0, "cube_side_length", "> 0"),
+      Require(c.map_insert_spacing >= 0 && c.map_insert_spacing <= 1, "map_insert_spacing", "in [0, 1]"),
       Require(c.map_type == "ikd_tree" || c.map_type == "ivox", "map_type", "ikd_tree or ivox"),
       Require(c.max_iteration >= 1, "max_iteration", ">= 1"),
       Require(c.acc_cov > 0 && c.gyr_cov > 0, "acc_cov/gyr_cov", "> 0"),

@@ -1,0 +1,66 @@
+#include "estimator/map_insert.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "map/map_geometry.hpp"
+
+namespace sextant::estimator {
+namespace {
+
+struct Candidate {
+  map::CubeKey key;
+  double centre_dist2 = 0.0;
+  std::uint32_t index = 0;
+};
+
+// Index of the point nearest its cube's centre, one per cube, in input order.
+std::vector<std::uint32_t> NearestPerCube(const std::vector<map::MapPoint>& world, float resolution) {
+  std::vector<Candidate> c(world.size());
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    c[i].key = map::CubeOf(world[i], resolution);
+    c[i].centre_dist2 = map::CubeCentreDist2(world[i], c[i].key, resolution);
+    c[i].index = static_cast<std::uint32_t>(i);
+  }
+  std::sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) {
+    if (!(a.key == b.key)) return a.key < b.key;
+    return a.centre_dist2 != b.centre_dist2 ? a.centre_dist2 < b.centre_dist2 : a.index < b.index;
+  });
+  std::vector<std::uint32_t> kept;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (i == 0 || !(c[i].key == c[i - 1].key)) kept.push_back(c[i].index);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+}  // namespace
+
+std::vector<map::MapPoint> SelectInsertPoints(const std::vector<map::MapPoint>& world, const map::PointMap& map,
+                                              const MapInsertOptions& options, MapInsertCounts* counts) {
+  MapInsertCounts n;
+  n.candidates = world.size();
+  std::vector<map::MapPoint> out;
+  if (!(options.resolution > 0.0F)) {
+    out = world;
+  } else {
+    const std::vector<std::uint32_t> kept = NearestPerCube(world, options.resolution);
+    n.same_cube = world.size() - kept.size();
+    std::vector<map::Neighbor> near;
+    for (std::uint32_t i : kept) {
+      if (options.min_spacing > 0.0F && map.ValidSize() > 0) {
+        map.Knn(world[i], 1, options.min_spacing, near);
+        if (!near.empty()) {
+          ++n.redundant;
+          continue;
+        }
+      }
+      out.push_back(world[i]);
+    }
+  }
+  n.selected = out.size();
+  if (counts != nullptr) *counts = n;
+  return out;
+}
+
+}  // namespace sextant::estimator

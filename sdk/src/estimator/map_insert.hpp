@@ -1,0 +1,36 @@
+// The map-insert rule: which points of a registered scan enter the map. The map's on-map
+// downsampling keeps one point per filter_size_map cube, and any point landing in an empty cube
+// fills it, even one a few centimetres from a map point across the cube's face. With
+// `min_spacing` a point enters only where the map holds no point that near (OdometryConfig::
+// map_insert_spacing, off by default). Measured on the 20-minute street loop (issue #9): 2.4 %
+// fewer map points after 4 minutes, the same growth per lap; the growth comes from cubes no point
+// had hit before (more than 0.5 m from every map point for ~60 % of the new cubes).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "map/point_map.hpp"
+
+namespace sextant::estimator {
+
+/// Settings of the insert rule; every field has its default.
+struct MapInsertOptions {
+  float resolution = 0.5F;   ///< m: the map's downsampling cube (filter_size_map); <= 0: keep all
+  float min_spacing = 0.25F; ///< m: a map point nearer than this makes a new point redundant (0: off)
+};
+
+/// What the rule did with one scan. Plain value.
+struct MapInsertCounts {
+  std::size_t candidates = 0;  ///< points offered
+  std::size_t same_cube = 0;   ///< not the scan's point nearest its cube's centre
+  std::size_t redundant = 0;   ///< a map point within min_spacing
+  std::size_t selected = 0;    ///< handed to the map
+};
+
+/// The points of `world` to insert into `map`, in their input order. Deterministic: the winner
+/// per cube is the nearest to its centre, ties to the earlier point.
+std::vector<map::MapPoint> SelectInsertPoints(const std::vector<map::MapPoint>& world, const map::PointMap& map,
+                                              const MapInsertOptions& options, MapInsertCounts* counts);
+
+}  // namespace sextant::estimator

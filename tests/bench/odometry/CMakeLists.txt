@@ -1,3 +1,3 @@
 # The LIO engine over whole simulated sequences (issue #9 speed gates): per-scan median / p99 and
 # the per-stage breakdown as counters.
-sextant_add_benchmark(sextant_odometry_bench odometry_bench.cpp LIBS sextant_sim sextant::sdk sextant::drivers)
+sextant_add_benchmark(sextant_odometry_bench odometry_bench.cpp LIBS sextant_bench_engine)

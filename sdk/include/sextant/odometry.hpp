@@ -80,7 +80,7 @@ struct OdometryConfig {
   /// A pose direction is degenerate when its eigenvalue of HᵀR⁻¹H (position 3×3 block; rotation
   /// block relative to the points' lever arms) is below this fraction of the block's largest;
   /// 0 = never flagged.
-  double degeneracy_ratio = 0.05;
+  double degeneracy_ratio = 0.08;
   /// Keep the IMU prediction along degenerate directions: the update's information is projected
   /// onto the constrained subspace (solution remapping).
   bool degeneracy_remap = false;

@@ -131,6 +131,8 @@ class OdometryImpl final : public Odometry {
   void Recover(TimeNs t_end, const std::string& reason, ScanResult* result);
   void Restart(TimeNs t_end);
   NavState CarryGoodState(TimeNs t_end) const;
+  void DropDecimated(const std::vector<std::uint8_t>& decimated, Scan* kept, std::vector<std::uint32_t>* kept_index,
+                     std::vector<std::uint8_t>* ground);
   void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result,
                  std::vector<std::uint8_t>* ground);
   bool GroundWeighted() const { return config_.ground_weight != 1.0; }
@@ -181,6 +183,7 @@ class OdometryImpl final : public Odometry {
   // Preprocessing buffers, reused scan after scan (their capacity settles at the largest scan).
   Scan kept_;
   std::vector<std::uint32_t> kept_index_;
+  std::vector<std::uint8_t> decimated_;  // per scan point: skipped by point_filter_num (segmentation only)
   std::vector<Eigen::Vector3f> deskewed_;
   std::vector<double> point_weights_;  // ground_weight: per matched point of the current scan
   // lidar_only: the body rate of the constant-velocity model and whether a scan was seen.
@@ -398,11 +401,16 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   std::vector<std::uint32_t>& kept_index = kept_index_;
   kept_index.clear();
   const double blind2 = config_.blind * config_.blind;
+  // The range-image segmentation needs every beam's neighbours: it sees the scan before the
+  // point_filter_num decimation, which then applies to what it kept.
+  const bool segment = config_.range_image_filter || GroundWeighted();
+  std::vector<std::uint8_t>& decimated = decimated_;
+  decimated.assign(segment ? scan.points.size() : 0, 0);
   decimator_.StartScan();
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
     const Point& p = scan.points[i];
     // Blind points count in their ring's stride, so the kept ones stay evenly spaced in angle.
-    const bool decimated = !decimator_.Keep(p.ring);
+    const bool skip = !decimator_.Keep(p.ring);
     const double x = p.x;
     const double y = p.y;
     const double z = p.z;
@@ -411,12 +419,16 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
       ++result->points_blind;
       continue;
     }
-    if (decimated) continue;
+    if (skip && !segment) continue;
+    if (segment) decimated[i] = skip ? 1 : 0;
     kept.points.push_back(p);
     kept_index.push_back(i);
   }
   std::vector<std::uint8_t> ground;  // ground_weight: 1 per ground point of `kept`
-  if (config_.range_image_filter || GroundWeighted()) DropNoise(&kept, &kept_index, result, &ground);
+  if (segment) {
+    DropNoise(&kept, &kept_index, result, &ground);
+    DropDecimated(decimated, &kept, &kept_index, &ground);
+  }
   std::vector<Eigen::Vector3f>& deskewed = deskewed_;
   estimator::DeskewScan(kept, t_end, knots, state_, &deskewed);
   const std::vector<std::uint32_t> voxel = Downsample(deskewed, result);
@@ -428,6 +440,23 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
     if (GroundWeighted()) point_weights_.push_back(ground[v] != 0 ? config_.ground_weight : 1.0);
   }
   return out;
+}
+
+// Removes the points the decimator skipped (marked by their scan index) from `kept` and the
+// vectors parallel to it, after the segmentation saw them.
+void OdometryImpl::DropDecimated(const std::vector<std::uint8_t>& decimated, Scan* kept,
+                                 std::vector<std::uint32_t>* kept_index, std::vector<std::uint8_t>* ground) {
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < kept->points.size(); ++k) {
+    if (decimated[(*kept_index)[k]] != 0) continue;
+    kept->points[out] = kept->points[k];
+    (*kept_index)[out] = (*kept_index)[k];
+    if (!ground->empty()) (*ground)[out] = (*ground)[k];
+    ++out;
+  }
+  kept->points.resize(out);
+  kept_index->resize(out);
+  if (!ground->empty()) ground->resize(out);
 }
 
 // range_image_filter: small clusters (dust, spray) leave before deskew and downsampling;

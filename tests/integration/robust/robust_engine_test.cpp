@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 #include "../odometry/engine_runner.hpp"
 
@@ -66,6 +67,30 @@ TEST(RobustEngine, MethodsOffLeaveTheirFieldsEmpty) {
     EXPECT_DOUBLE_EQ(r.voxel_leaf, 0.3);
     EXPECT_EQ(r.points_noise + r.points_ground + r.stable_matches, 0U);
   }
+}
+
+// The range-image segmentation sees the scan before point_filter_num: with every third point
+// per ring the image would have two empty columns in three, clusters would fall apart and real
+// surfaces would be dropped as "small clusters". The room has no dust, so what the filter drops
+// must not grow with the decimation, and the decimation must still thin what reaches the map.
+TEST(RobustEngine, RangeImageFilterSeesTheScanBeforeDecimation) {
+  const RoomSequence room = RoomUntil(3.0);
+  auto noise_and_used = [&](int point_filter_num) {
+    OdometryConfig c = RoomConfig();
+    c.range_image_filter = true;
+    c.point_filter_num = point_filter_num;
+    const RunOutput out = RunEngine(c, room.imu, room.scans);
+    std::uint64_t noise = 0, used = 0;
+    for (const ScanResult& r : out.results) {
+      noise += r.points_noise;
+      used += r.points_used;
+    }
+    return std::make_pair(noise, used);
+  };
+  const auto [noise1, used1] = noise_and_used(1);
+  const auto [noise3, used3] = noise_and_used(3);
+  EXPECT_EQ(noise3, noise1) << "the segmentation must see the same, undecimated scan";
+  EXPECT_LT(used3, used1) << "the decimation still applies after the segmentation";
 }
 
 // ground_weight labels ground without range_image_filter (nothing dropped) and changes the

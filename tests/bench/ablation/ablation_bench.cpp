@@ -74,15 +74,8 @@ void BM_Ablation(benchmark::State& state, const bench::SimSequenceSpec& spec, co
     state.SkipWithError(st.ToString().c_str());
     return;
   }
-  bench::PassFigures last;
-  for (auto _ : state) {
-    last = bench::RunEnginePass(seq.events, config);
-    benchmark::DoNotOptimize(last.results.data());
-  }
-  if (last.results.empty()) {
-    state.SkipWithError("the engine produced no scan result");
-    return;
-  }
+  const bench::PassFigures last = bench::TimeEnginePasses(state, seq.events, config);
+  if (last.results.empty()) return;  // skipped with the reason
   SetCounters(state, seq, last);
 }
 

@@ -41,15 +41,8 @@ void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec) {
   }
   OdometryConfig config = seq.config;
   config.threads = 2;  // as the gate asks
-  bench::PassFigures last;
-  for (auto _ : state) {
-    last = bench::RunEnginePass(seq.events, config);
-    benchmark::DoNotOptimize(last.results.data());
-  }
-  if (last.results.empty()) {
-    state.SkipWithError("the engine produced no scan result");
-    return;
-  }
+  const bench::PassFigures last = bench::TimeEnginePasses(state, seq.events, config);
+  if (last.results.empty()) return;  // skipped with the reason
   SetCounters(state, last);
 }
 

@@ -104,6 +104,17 @@ PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, cons
   return f;
 }
 
+PassFigures TimeEnginePasses(benchmark::State& state, const std::vector<drivers::CaptureEvent>& events,
+                             const OdometryConfig& config) {
+  PassFigures last;
+  for (auto _ : state) {
+    last = RunEnginePass(events, config);
+    benchmark::DoNotOptimize(last.results.data());
+  }
+  if (last.results.empty()) state.SkipWithError("the engine produced no scan result");
+  return last;
+}
+
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);

@@ -47,6 +47,11 @@ struct PassFigures {
 /// produced (evenly when one call produced several), as `sextant run` does with wall time.
 PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, const OdometryConfig& config);
 
+/// Runs one engine pass per benchmark iteration and returns the last; when it produced no scan
+/// result the benchmark is skipped with an error and the returned figures are empty.
+PassFigures TimeEnginePasses(benchmark::State& state, const std::vector<drivers::CaptureEvent>& events,
+                             const OdometryConfig& config);
+
 /// The q-quantile (nearest rank) of `v`; 0 when empty.
 double Quantile(std::vector<double> v, double q);
 

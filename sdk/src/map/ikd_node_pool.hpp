@@ -7,17 +7,18 @@
 #include <memory>
 #include <vector>
 
+#include "map/ikd_box_code.hpp"
 #include "map/point_map.hpp"
 
 namespace sextant::map {
 
 inline constexpr std::uint32_t kNilNode = 0xFFFFFFFFU;
 
-/// One tree node holding one point: 60 bytes.
-/// The first 32 bytes (range, size, invalid) are what a parent reads to prune a child; the rest is
-/// what a visit reads. Keeping each group together halves the cache lines a search touches.
+/// One tree node holding one point: 48 bytes.
+/// The first 32 bytes (range, size, invalid, p) are what a parent reads to prune a child (the
+/// range is coded relative to p); the rest is what a visit reads.
 struct IkdNode {
-  Box range;                         ///< tight bounds of the valid points below (empty: min > max)
+  BoxCode range;                     ///< bounds of the valid points below, rel. to p (see box())
   std::uint32_t size = 1;            ///< nodes in this sub-tree, deleted ones included
   std::uint32_t invalid = 0;         ///< deleted nodes in this sub-tree
   MapPoint p;                        ///< the node's point
@@ -29,6 +30,9 @@ struct IkdNode {
   std::uint8_t flags = 0;            ///< kNodeDeleted | kNodeTreeDeleted | pack << kPackShift
 
   std::uint8_t axis() const { return static_cast<std::uint8_t>(axis_bits & 3U); }
+  /// A box containing every valid point of the sub-tree (conservative: up to ~0.4 % of each
+  /// face's offset from p looser than the tight box; empty: min > max).
+  Box box() const { return DecodeBox(range, p); }
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -39,7 +43,7 @@ struct IkdNode {
   std::uint32_t pack() const;
   void set_pack(std::uint32_t v);
 };
-static_assert(sizeof(IkdNode) == 60, "60 bytes per node keeps the map under 64 B per point");
+static_assert(sizeof(IkdNode) == 48, "48 bytes per node keeps the map under 64 B per valid point");
 
 inline constexpr std::uint8_t kNodeDeleted = 1U;      // this node's point is deleted
 inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole sub-tree is deleted

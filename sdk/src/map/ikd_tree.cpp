@@ -37,9 +37,18 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
   b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
 }
 
-bool SameBox(const Box& a, const Box& b) {
-  return a.min.x == b.min.x && a.min.y == b.min.y && a.min.z == b.min.z && a.max.x == b.max.x &&
-         a.max.y == b.max.y && a.max.z == b.max.z;
+// Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
+// unchanged face could round it further out at every insert).
+void ExpandCode(IkdNode& node, const MapPoint& p) {
+  const Box b = node.box();
+  const float lo[3] = {b.min.x, b.min.y, b.min.z};
+  const float hi[3] = {b.max.x, b.max.y, b.max.z};
+  const float v[3] = {p.x, p.y, p.z};
+  const float ref[3] = {node.p.x, node.p.y, node.p.z};
+  for (std::size_t a = 0; a < 3; ++a) {
+    if (v[a] < lo[a]) node.range.min[a] = EncodeLow(v[a], ref[a]);
+    if (v[a] > hi[a]) node.range.max[a] = EncodeHigh(v[a], ref[a]);
+  }
 }
 
 }  // namespace
@@ -54,7 +63,7 @@ void IkdTree::MarkTreeDeleted(std::uint32_t n) {
   IkdNode& node = pool_[n];
   node.flags = static_cast<std::uint8_t>((node.flags & ~kLabelMask) | kNodeDeleted | kNodeTreeDeleted);
   node.invalid = node.size;
-  node.range = EmptyBox();
+  node.range = BoxCode{};
 }
 
 // The tree-deleted label is lazy: children under it keep stale attributes until pushed down.
@@ -76,14 +85,15 @@ void IkdTree::Update(std::uint32_t n) {
   const bool deleted = (node.flags & kNodeDeleted) != 0;
   node.size = 1;
   node.invalid = deleted ? 1U : 0U;
-  node.range = deleted ? EmptyBox() : Box{node.p, node.p};
+  Box range = deleted ? EmptyBox() : Box{node.p, node.p};
   for (std::uint32_t c : {node.left, node.right}) {
     if (c == kNilNode) continue;
     const IkdNode& child = pool_[c];
     node.size += child.size;
     node.invalid += child.invalid;
-    Expand(node.range, child.range);
+    if (child.invalid != child.size) Expand(range, child.box());
   }
+  node.range = EncodeBox(range, node.p);
 }
 
 bool IkdTree::Violates(const IkdNode& node) const {
@@ -257,26 +267,40 @@ void IkdTree::MaybeRebalance() {
 }
 
 // Pre-order into a fresh pool (consecutive indices): every sub-tree of the copy is a block.
+// Sub-trees with nothing valid left (deleted leaves, tree-deleted labels) are dropped on the way:
+// the lazily deleted nodes a rebuild has not reached yet cost nothing after a compaction. Boxes
+// stay as they are (still conservative); sizes are recounted.
 std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
   if (n == kNilNode) return kNilNode;
   const IkdNode& src = pool_[n];
+  if (src.invalid == src.size) return kNilNode;
   const std::uint32_t i = to.Alloc();
   to[i] = src;
   const std::uint32_t l = CopyRec(src.left, to);
   const std::uint32_t r = CopyRec(src.right, to);
-  to[i].left = l;
-  to[i].right = r;
-  to[i].set_pack(src.size);
-  to[i].axis_bits = src.axis();  // both children now inside the copy's block: no escapes
+  IkdNode& dst = to[i];
+  dst.left = l;
+  dst.right = r;
+  dst.size = 1;
+  dst.invalid = (src.flags & kNodeDeleted) != 0 ? 1U : 0U;
+  for (const std::uint32_t c : {l, r}) {
+    if (c == kNilNode) continue;
+    dst.size += to[c].size;
+    dst.invalid += to[c].invalid;
+  }
+  dst.set_pack(dst.size);
+  dst.axis_bits = src.axis();  // both children now inside the copy's block: no escapes
   return i;
 }
 
-// Rebuilds free nodes into the pool; when a third of it is free, move the live nodes into a fresh
-// pool so that the memory goes back to the system.
+// Rebuilds free nodes into the pool (a rebuilt sub-tree takes fresh consecutive indices); when
+// more than 1/kCompactDivisor of the live count is free, move the live nodes into a fresh pool so
+// that the memory goes back to the system. The bound keeps free nodes from costing more than
+// 48 / 8 = 6 B per live node; a compaction copies the live nodes once per live / 8 nodes freed.
 void IkdTree::MaybeCompact() {
   if (JobActive()) return;
   const std::size_t free = pool_.FreeCount();
-  if (free < IkdNodePool::kChunkSize || free <= pool_.LiveCount() / 2) return;
+  if (free < IkdNodePool::kChunkSize || free <= pool_.LiveCount() / kCompactDivisor) return;
   IkdNodePool fresh;
   root_ = CopyRec(root_, fresh);
   pool_ = std::move(fresh);
@@ -293,8 +317,8 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   const std::uint32_t i = pool_.Alloc();
   IkdNode& leaf = pool_[i];
   leaf = IkdNode{};
-  leaf.range = {e.p, e.p};
   leaf.p = e.p;
+  leaf.range = EncodeBox({e.p, e.p}, e.p);
   leaf.set_id(e.id);
   leaf.axis_bits = axis;
   leaf.set_pack(1);  // one node is trivially a block
@@ -321,7 +345,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
-    ExpandByPoint(node.range, e.p);
+    ExpandCode(node, e.p);
     const bool left = Coord(e.p, node.axis()) < Coord(node.p, node.axis());
     const std::uint32_t child = left ? node.left : node.right;
     check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
@@ -355,8 +379,10 @@ void IkdTree::InsertEntry(const MapEntry& e) {
 void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) {
   if (n == kNilNode) return;
   IkdNode& node = pool_[n];
-  if (node.invalid == node.size || !Intersects(node.range, r.box)) return;
-  if (!r.use_cube && !r.use_except && Inside(node.range, r.box)) {
+  if (node.invalid == node.size) return;
+  const Box range = node.box();
+  if (!Intersects(range, r.box)) return;
+  if (!r.use_cube && !r.use_except && Inside(range, r.box)) {
     removed += node.size - node.invalid;  // the paper's O(1) sub-tree label
     MarkTreeDeleted(n);
     return;
@@ -370,8 +396,11 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   }
   DeleteRec(node.left, r, removed);
   DeleteRec(node.right, r, removed);
-  if (removed != before) {  // untouched sub-trees keep exact attributes: skip reading children
-    Update(n);
+  // Only the deleted count changes: the box may stay as it is (a box of more points than are left
+  // is still a correct, conservative bound; a rebuild tightens it). Re-coding it
+  // would cost more than the pruning it buys.
+  if (removed != before) {
+    node.invalid += static_cast<std::uint32_t>(removed - before);
     NoteCandidate(n);
   }
   path_.pop_back();
@@ -545,7 +574,7 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
       if (c == kNilNode) continue;
       const IkdNode& child = pool_[c];
       if (child.invalid == child.size) continue;
-      const float d = BoxDist2(child.range, q);
+      const float d = BoxDist2(child.box(), q);
       if (d > best.Bound()) continue;
       if (near == kNilNode) {
         near = c;
@@ -590,7 +619,7 @@ void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
 void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
   if (c == kNilNode) return;
   const IkdNode& child = pool_[c];
-  if (child.invalid != child.size && BoxDist2(child.range, q) <= best.Bound()) KnnRec(c, q, best);
+  if (child.invalid != child.size && BoxDist2(child.box(), q) <= best.Bound()) KnnRec(c, q, best);
 }
 
 void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
@@ -613,14 +642,14 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   KBest best(out, k, MaxDist2(max_dist));
   if (root_ == kNilNode || k == 0 || !IsFinite(query)) return;
   const IkdNode& root = pool_[root_];
-  if (root.invalid == root.size || BoxDist2(root.range, query) > best.Bound()) return;
+  if (root.invalid == root.size || BoxDist2(root.box(), query) > best.Bound()) return;
   KnnRec(root_, query, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,
                         std::vector<Neighbor>& out) const {
   const IkdNode& node = pool_[n];
-  if (node.invalid == node.size || BoxDist2(node.range, q) > r2) return;
+  if (node.invalid == node.size || BoxDist2(node.box(), q) > r2) return;
   if ((node.flags & kNodeDeleted) == 0) {
     const float d2 = Dist2(q, node.p);
     if (d2 <= r2) out.push_back({node.p, d2, node.id()});
@@ -647,8 +676,10 @@ void IkdTree::CollectValid(std::uint32_t n, std::vector<MapEntry>& out) const {
 
 void IkdTree::BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const {
   const IkdNode& node = pool_[n];
-  if (node.invalid == node.size || !Intersects(node.range, b)) return;
-  if (Inside(node.range, b)) {
+  if (node.invalid == node.size) return;
+  const Box range = node.box();
+  if (!Intersects(range, b)) return;
+  if (Inside(range, b)) {
     CollectValid(n, out);
     return;
   }
@@ -675,9 +706,21 @@ std::size_t IkdTree::ValidSize() const {
 
 std::size_t IkdTree::StoredSize() const { return root_ == kNilNode ? 0U : pool_[root_].size; }
 
+// The stored boxes are conservative, so the exact bounds are searched for: a sub-tree whose box
+// lies inside the bounds found so far cannot extend them (only the map's surface is visited).
+void IkdTree::BoundsRec(std::uint32_t n, Box& acc) const {
+  if (n == kNilNode) return;
+  const IkdNode& node = pool_[n];
+  if (node.invalid == node.size || Inside(node.box(), acc)) return;
+  if ((node.flags & kNodeDeleted) == 0) ExpandByPoint(acc, node.p);
+  BoundsRec(node.left, acc);
+  BoundsRec(node.right, acc);
+}
+
 bool IkdTree::Bounds(Box& out) const {
   if (ValidSize() == 0) return false;
-  out = pool_[root_].range;
+  out = EmptyBox();
+  BoundsRec(root_, out);
   return true;
 }
 
@@ -702,25 +745,32 @@ std::size_t IkdTree::HeightRec(std::uint32_t n) const {
 
 std::size_t IkdTree::Height() const { return HeightRec(root_); }
 
-bool IkdTree::CheckRec(std::uint32_t n) const {
+// `exact` receives the tight box of the sub-tree's valid points; the stored (coded) box must
+// contain it.
+bool IkdTree::CheckRec(std::uint32_t n, Box& exact) const {
+  exact = EmptyBox();
   if (n == kNilNode) return true;
   const IkdNode& node = pool_[n];
   if (node.pack() != 0 && !CheckPacked(n)) return false;
   if ((node.flags & kNodeTreeDeleted) != 0) {
     return node.invalid == node.size && (node.flags & kNodeDeleted) != 0;
   }
-  if (!CheckRec(node.left) || !CheckRec(node.right)) return false;
+  Box left;
+  Box right;
+  if (!CheckRec(node.left, left) || !CheckRec(node.right, right)) return false;
   const bool deleted = (node.flags & kNodeDeleted) != 0;
   std::uint32_t size = 1;
   std::uint32_t invalid = deleted ? 1U : 0U;
-  Box range = deleted ? EmptyBox() : Box{node.p, node.p};
+  if (!deleted) exact = Box{node.p, node.p};
+  Expand(exact, left);
+  Expand(exact, right);
   for (std::uint32_t c : {node.left, node.right}) {
     if (c == kNilNode) continue;
     size += pool_[c].size;
     invalid += pool_[c].invalid;
-    Expand(range, pool_[c].range);
   }
-  return size == node.size && invalid == node.invalid && SameBox(range, node.range);
+  const bool empty = invalid == size;
+  return size == node.size && invalid == node.invalid && (empty || Inside(exact, node.box()));
 }
 
 // A block's pre-order over its in-range children must be exactly n, n + 1, ..., n + pack - 1,
@@ -748,6 +798,9 @@ bool IkdTree::CheckPacked(std::uint32_t n) const {
   return expect == end;
 }
 
-bool IkdTree::CheckInvariants() const { return CheckRec(root_); }
+bool IkdTree::CheckInvariants() const {
+  Box exact;
+  return CheckRec(root_, exact);
+}
 
 }  // namespace sextant::map

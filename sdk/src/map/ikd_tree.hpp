@@ -67,6 +67,8 @@ class IkdTree final : public PointMap {
     bool inside_job = false;
   };
 
+  /// The pool is compacted when more than live / kCompactDivisor of its nodes are free.
+  static constexpr std::size_t kCompactDivisor = 8;
   /// Blocks up to this size are scanned as arrays by Knn.
   static constexpr std::uint32_t kScanMaxSize = 16;
   static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
@@ -84,6 +86,7 @@ class IkdTree final : public PointMap {
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;
   void CollectValid(std::uint32_t n, std::vector<MapEntry>& out) const;
+  void BoundsRec(std::uint32_t n, Box& acc) const;
   void FreeRec(std::uint32_t n);
   std::uint32_t Materialize(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes);
   std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
@@ -94,7 +97,7 @@ class IkdTree final : public PointMap {
   bool CheckPacked(std::uint32_t n) const;
 
   std::size_t HeightRec(std::uint32_t n) const;
-  bool CheckRec(std::uint32_t n) const;
+  bool CheckRec(std::uint32_t n, Box& exact) const;
 
   // Node attributes.
   void Update(std::uint32_t n);

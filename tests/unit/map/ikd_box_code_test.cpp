@@ -1,0 +1,101 @@
+// The ikd-Tree's coded boxes: conservative (the decoded box always contains the encoded one),
+// tight (looser by at most ~2^-7 of each face's offset), exact where it matters (a face through
+// the reference point, empty boxes, infinities), and the code steps are monotone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "map/ikd_box_code.hpp"
+#include "map_test_support.hpp"
+
+namespace sextant::map {
+namespace {
+
+using testing::Rng;
+
+float Ulp(float v) { return std::nextafter(v, std::numeric_limits<float>::infinity()) - v; }
+
+bool IsNanCode(std::uint16_t c) { return (c & 0x7F80U) == 0x7F80U && (c & 0x007FU) != 0; }
+
+// A coordinate of a random magnitude between 1e-6 and 1e6 m, either sign.
+float RandomCoord(Rng& rng) {
+  const float e = testing::Uniform(rng, -6.0F, 6.0F);
+  const float mag = std::pow(10.0F, e);
+  return (rng() & 1U) != 0 ? mag : -mag;
+}
+
+TEST(IkdBoxCode, StepsAreStrictlyMonotone) {
+  for (std::uint32_t i = 0; i <= 0xFFFFU; ++i) {
+    const auto c = static_cast<std::uint16_t>(i);
+    if (IsNanCode(c)) continue;
+    const float v = DecodeOffset(c);
+    if (c != BoxCode::kPlusInf) {
+      EXPECT_GT(DecodeOffset(CodeUp(c)), v) << std::hex << i;
+    }
+    if (c != BoxCode::kMinusInf) {
+      EXPECT_LT(DecodeOffset(CodeDown(c)), v) << std::hex << i;
+    }
+  }
+  EXPECT_EQ(CodeUp(BoxCode::kPlusInf), BoxCode::kPlusInf);
+  EXPECT_EQ(CodeDown(BoxCode::kMinusInf), BoxCode::kMinusInf);
+}
+
+TEST(IkdBoxCode, DecodedBoxContainsTheBoxAndIsTight) {
+  Rng rng(77);
+  for (int i = 0; i < 200000; ++i) {
+    const float ref = RandomCoord(rng);
+    // Faces near the reference (Sterbenz range), at random magnitudes, and at the reference.
+    const std::uint64_t kind = rng() % 3;
+    const float a = kind == 0 ? ref * testing::Uniform(rng, 0.5F, 2.0F) : RandomCoord(rng);
+    const float b = kind == 2 ? ref : RandomCoord(rng);
+    const float lo = std::min(a, b);
+    const float hi = std::max(a, b);
+    const float dlo = ref + DecodeOffset(EncodeLow(lo, ref));
+    const float dhi = ref + DecodeOffset(EncodeHigh(hi, ref));
+    ASSERT_LE(dlo, lo) << "ref " << ref << " lo " << lo;
+    ASSERT_GE(dhi, hi) << "ref " << ref << " hi " << hi;
+    // Looser by at most one code step of the offset (2^-7 relative) plus the sum's rounding.
+    const float slack_lo = std::abs(lo - ref) / 64.0F + 4.0F * Ulp(std::max(std::abs(lo), std::abs(ref)));
+    const float slack_hi = std::abs(hi - ref) / 64.0F + 4.0F * Ulp(std::max(std::abs(hi), std::abs(ref)));
+    ASSERT_LE(lo - dlo, slack_lo) << "ref " << ref << " lo " << lo << " decoded " << dlo;
+    ASSERT_LE(dhi - hi, slack_hi) << "ref " << ref << " hi " << hi << " decoded " << dhi;
+  }
+}
+
+TEST(IkdBoxCode, FaceThroughTheReferenceIsExact) {
+  Rng rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    const MapPoint p = testing::UniformPoint(rng, 1000.0F);
+    const Box b = DecodeBox(EncodeBox({p, p}, p), p);
+    EXPECT_EQ(b.min.x, p.x);
+    EXPECT_EQ(b.min.y, p.y);
+    EXPECT_EQ(b.min.z, p.z);
+    EXPECT_EQ(b.max.x, p.x);
+    EXPECT_EQ(b.max.y, p.y);
+    EXPECT_EQ(b.max.z, p.z);
+  }
+}
+
+TEST(IkdBoxCode, EmptyAndInfiniteBoxesSurvive) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  const MapPoint ref{12.5F, -3.0F, 100.0F};
+  const Box empty = DecodeBox(EncodeBox({{inf, inf, inf}, {-inf, -inf, -inf}}, ref), ref);
+  EXPECT_GT(empty.min.x, empty.max.x);
+  EXPECT_GT(empty.min.y, empty.max.y);
+  EXPECT_GT(empty.min.z, empty.max.z);
+  const Box inverted = DecodeBox(EncodeBox({{1, 1, 1}, {0, 0, 0}}, ref), ref);
+  EXPECT_GT(inverted.min.x, inverted.max.x) << "min > max encodes as empty";
+  const Box all = DecodeBox(EncodeBox({{-inf, -inf, -inf}, {inf, inf, inf}}, ref), ref);
+  EXPECT_EQ(all.min.x, -inf);
+  EXPECT_EQ(all.max.z, inf);
+  // Offsets beyond the finite range round out to infinity, never in.
+  const float big = std::numeric_limits<float>::max();
+  const Box huge = DecodeBox(EncodeBox({{-big, 0, 0}, {big, 0, 0}}, ref), ref);
+  EXPECT_LE(huge.min.x, -big);
+  EXPECT_GE(huge.max.x, big);
+}
+
+}  // namespace
+}  // namespace sextant::map

@@ -180,6 +180,9 @@ struct OdometryCounters {
   std::uint64_t scans_degenerate = 0;       ///< scans with at least one degenerate direction
   std::uint64_t scans_segmentation_skipped = 0;  ///< range_image_filter skipped: < 8 rings
   std::uint64_t points_noise = 0;           ///< points dropped by range_image_filter
+  /// Registered points not offered to the map because their cube already holds a point the map's
+  /// downsampling keeps over them (the map is the same as if they had been offered).
+  std::uint64_t points_map_skipped = 0;
 };
 
 /// The engine. Feed IMU samples and scans in time order (each stream on its own; scans are

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -31,28 +32,38 @@ std::vector<Eigen::Index> ActiveColumns(const MeasurementBatch& batch) {
 }
 
 // HᵀR⁻¹H and HᵀR⁻¹z, summed in measurement order (deterministic). Entries of inactive columns
-// are exactly zero, as the full product would give.
+// are exactly zero, as the full product would give. Every entry sees the same products in the same
+// order as the plain triple loop; the active columns are read through raw pointers into a local
+// lower triangle because this runs over every measurement at every iterate.
 void Information(const MeasurementBatch& batch, double default_variance, StateMatrix* hth,
                  StateVector* htz) {
   hth->setZero();
   htz->setZero();
   const std::vector<Eigen::Index> active = ActiveColumns(batch);
+  const std::size_t n = active.size();
+  constexpr auto kSide = static_cast<std::size_t>(kDof);
+  std::array<const double*, kSide> cols{};
+  for (std::size_t i = 0; i < n; ++i) cols[i] = batch.h.col(active[i]).data();
+  std::array<double, kSide * kSide> lower{};  // (a, b), b <= a, at a * kSide + b
+  std::array<double, kSide> rhs{};
+  std::array<double, kSide> row{};
   const bool per_row = batch.variance.size() == batch.z.size();
+  const double* z = batch.z.data();
   for (Eigen::Index j = 0; j < batch.z.size(); ++j) {
     const double w = 1.0 / (per_row ? batch.variance(j) : default_variance);
-    for (const Eigen::Index a : active) {
-      const double wa = w * batch.h(j, a);
-      for (const Eigen::Index b : active) {
-        if (b > a) break;
-        (*hth)(a, b) += wa * batch.h(j, b);
-      }
-      (*htz)(a) += wa * batch.z(j);
+    for (std::size_t i = 0; i < n; ++i) row[i] = cols[i][j];
+    for (std::size_t a = 0; a < n; ++a) {
+      const double wa = w * row[a];
+      double* out = &lower[a * kSide];
+      for (std::size_t b = 0; b <= a; ++b) out[b] += wa * row[b];
+      rhs[a] += wa * z[j];
     }
   }
-  for (const Eigen::Index a : active) {
-    for (const Eigen::Index b : active) {
-      if (b > a) break;
-      (*hth)(b, a) = (*hth)(a, b);
+  for (std::size_t a = 0; a < n; ++a) {
+    (*htz)(active[a]) = rhs[a];
+    for (std::size_t b = 0; b <= a; ++b) {
+      (*hth)(active[a], active[b]) = lower[a * kSide + b];
+      (*hth)(active[b], active[a]) = lower[a * kSide + b];
     }
   }
 }

@@ -1,6 +1,7 @@
 #include "estimator/map_insert.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "map/map_geometry.hpp"
@@ -34,7 +35,35 @@ std::vector<std::uint32_t> NearestPerCube(const std::vector<map::MapPoint>& worl
   return kept;
 }
 
+// A stored point of w's cube at most as far from its centre that the boxes do not delete.
+bool CubeHeldBetter(const map::MapPoint& w, const NearbyMapPoints& nearby, float resolution,
+                    const std::vector<map::Box>& deleted) {
+  const map::CubeKey key = map::CubeOf(w, resolution);
+  const double wd = map::CubeCentreDist2(w, key, resolution);
+  for (std::size_t k = 0; k < nearby.count; ++k) {
+    const map::MapPoint& q = nearby.points[k];
+    if (!(map::CubeOf(q, resolution) == key) || map::CubeCentreDist2(q, key, resolution) > wd) continue;
+    const bool removed = std::any_of(deleted.begin(), deleted.end(), [&](const map::Box& b) { return map::InBox(b, q); });
+    if (!removed) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::size_t DropCoveredPoints(std::vector<map::MapPoint>* world, const std::vector<NearbyMapPoints>& nearby,
+                              float resolution, const std::vector<map::Box>& deleted) {
+  if (!(resolution > 0.0F) || !std::isfinite(resolution) || nearby.size() != world->size()) return 0;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < world->size(); ++i) {
+    const map::MapPoint w = (*world)[i];
+    if (map::IsFinite(w) && CubeHeldBetter(w, nearby[i], resolution, deleted)) continue;
+    (*world)[kept++] = w;
+  }
+  const std::size_t dropped = world->size() - kept;
+  world->resize(kept);
+  return dropped;
+}
 
 std::vector<map::MapPoint> SelectInsertPoints(const std::vector<map::MapPoint>& world, const map::PointMap& map,
                                               const MapInsertOptions& options, MapInsertCounts* counts) {

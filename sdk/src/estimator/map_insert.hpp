@@ -7,6 +7,7 @@
 // had hit before (more than 0.5 m from every map point for ~60 % of the new cubes).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -32,5 +33,24 @@ struct MapInsertCounts {
 /// per cube is the nearest to its centre, ties to the earlier point.
 std::vector<map::MapPoint> SelectInsertPoints(const std::vector<map::MapPoint>& world, const map::PointMap& map,
                                               const MapInsertOptions& options, MapInsertCounts* counts);
+
+/// Map points found near one scan point by the update's last nearest-neighbour search of it (the
+/// first ones, nearest first). Plain value.
+struct NearbyMapPoints {
+  static constexpr std::size_t kCapacity = 5;  ///< FAST-LIO's 5 neighbours
+  std::array<map::MapPoint, kCapacity> points{};  ///< the first `count` are valid
+  std::size_t count = 0;                          ///< valid entries
+};
+
+/// Removes, in place and keeping the order, the points of `world` that the map's downsampling
+/// (PointMap::InsertDownsampled at `resolution`) would drop anyway: those whose cube holds one of
+/// their `nearby` map points (same index) at most as far from the cube centre, outside every box of
+/// `deleted`. Such a stored point (older, so it also wins a tie) or a new point nearer still keeps
+/// the cube, so the map ends up the same point for point, and the ids' order is unchanged. Only
+/// for maps with exactly that rule and no other state touched by a dropped insert (not the iVox,
+/// whose voxels are ranked by last use). Returns how many were removed; `nearby` of another size
+/// than `world` removes nothing.
+std::size_t DropCoveredPoints(std::vector<map::MapPoint>* world, const std::vector<NearbyMapPoints>& nearby,
+                              float resolution, const std::vector<map::Box>& deleted);
 
 }  // namespace sextant::estimator

@@ -186,6 +186,7 @@ class OdometryImpl final : public Odometry {
   std::vector<std::uint8_t> decimated_;  // per scan point: skipped by point_filter_num (segmentation only)
   std::vector<Eigen::Vector3f> deskewed_;
   std::vector<double> point_weights_;  // ground_weight: per matched point of the current scan
+  std::vector<estimator::NearbyMapPoints> nearby_;  // per update point: map points its last search found
   // lidar_only: the body rate of the constant-velocity model and whether a scan was seen.
   Eigen::Vector3d cv_omega_ = Eigen::Vector3d::Zero();
   bool cv_started_ = false;
@@ -488,8 +489,11 @@ void OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points) {
     const Eigen::Vector3d w = estimator::PointInWorld(state_, p);
     world.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
   }
-  for (const map::Box& box : cube_.Update(state_.position)) map_->DeleteBox(box);
+  const std::vector<map::Box> deleted = cube_.Update(state_.position);
+  for (const map::Box& box : deleted) map_->DeleteBox(box);
   const auto cube = static_cast<float>(config_.filter_size_map);
+  // Points whose cube the map would keep anyway cost it a cube search each: drop them here.
+  counters_.points_map_skipped += estimator::DropCoveredPoints(&world, nearby_, cube, deleted);
   const estimator::MapInsertOptions rule{cube, static_cast<float>(config_.map_insert_spacing * config_.filter_size_map)};
   if (rule.min_spacing > 0.0F) world = estimator::SelectInsertPoints(world, *map_, rule, nullptr);
   map_->InsertDownsampled(world.data(), world.size(), cube);
@@ -525,6 +529,7 @@ std::vector<ImuKnot> OdometryImpl::PredictConstantVelocity(TimeNs t_end) {
 }
 
 void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, ScanResult* result) {
+  nearby_.clear();
   if (map_->ValidSize() == 0) {
     result->first_scan = true;
     return;
@@ -543,6 +548,7 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   estimator::IteratedUpdateOptions update = update_;
   update.degeneracy_lever_arms = estimator::LeverArmMatrix(points, state_, config_.laser_point_cov);
   const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update, &state_, &covariance_);
+  if (config_.map_type != "ivox") nearby_ = matcher.Nearby();  // for InsertIntoMap's exact skip
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;
   result->converged = report.converged;

@@ -27,6 +27,8 @@ void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& 
   const std::size_t window =
       options.stability.enabled ? std::max(k, StabilityWindow(range, options.stability)) : k;
   map.Knn(query, window, options.max_neighbor_distance, scratch.neighbours);
+  a.nearby.count = std::min(scratch.neighbours.size(), NearbyMapPoints::kCapacity);
+  for (std::size_t i = 0; i < a.nearby.count; ++i) a.nearby.points[i] = scratch.neighbours[i].p;
   if (scratch.neighbours.size() < k) return;
   scratch.positions.clear();
   for (std::size_t i = 0; i < k; ++i) {
@@ -124,6 +126,12 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
   if (options_.stability.enabled) ApplyStabilityWeights(results, options_, &batch);
   if (options_.point_weights != nullptr) ApplyPointWeights(results, *options_.point_weights, &batch);
   return batch;
+}
+
+std::vector<NearbyMapPoints> ScanMatcher::Nearby() const {
+  std::vector<NearbyMapPoints> out(associations_.size());
+  for (std::size_t i = 0; i < associations_.size(); ++i) out[i] = associations_[i].nearby;
+  return out;
 }
 
 MeasurementBatch MatchScan(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,

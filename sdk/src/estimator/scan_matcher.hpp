@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "estimator/iterated_update.hpp"
+#include "estimator/map_insert.hpp"
 #include "estimator/nav_state.hpp"
 #include "estimator/point_to_plane.hpp"
 #include "estimator/stability_weights.hpp"
@@ -63,7 +64,10 @@ class ScanMatcher {
     bool has_plane = false;        ///< a valid plane was found
     Plane plane;                   ///< that plane
     bool stable = false;           ///< stability weighting: its neighbourhood is a stable plane
+    NearbyMapPoints nearby;        ///< the first neighbours of that search (for DropCoveredPoints)
   };
+  /// Per point (same order): the map points its last search found.
+  std::vector<NearbyMapPoints> Nearby() const;
 
  private:
   const std::vector<Eigen::Vector3d>& points_;

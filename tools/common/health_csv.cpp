@@ -33,7 +33,7 @@ const char* HealthCsvWriter::Header() {
          "voxel_leaf,points_noise,points_ground,stable_matches,degenerate_position,degenerate_rotation,"
          "pos_eig0,pos_eig1,pos_eig2,pos_axis0_x,pos_axis0_y,pos_axis0_z,pos_axis1_x,pos_axis1_y,pos_axis1_z,"
          "pos_axis2_x,pos_axis2_y,pos_axis2_z,rot_eig0,rot_eig1,rot_eig2,rot_axis0_x,rot_axis0_y,rot_axis0_z,"
-         "rot_axis1_x,rot_axis1_y,rot_axis1_z,rot_axis2_x,rot_axis2_y,rot_axis2_z";
+         "rot_axis1_x,rot_axis1_y,rot_axis1_z,rot_axis2_x,rot_axis2_y,rot_axis2_z,map_bytes";
 }
 
 Result<HealthCsvWriter> HealthCsvWriter::Open(const std::string& path) {
@@ -51,7 +51,8 @@ HealthCsvWriter::~HealthCsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-// The robustness columns (docs/robustness.md), appended after engine_ms; the row's newline.
+// The robustness columns (docs/robustness.md), appended after engine_ms, then map_bytes (the
+// map's own storage: RSS minus it is what the rest of the process holds); the row's newline.
 bool HealthCsvWriter::WriteRobustness(const ScanResult& r) {
   bool ok = std::fprintf(file_, ",%d,%d,%.6g,%u,%u,%u,%u,%u", r.diverged ? 1 : 0, r.rejected ? 1 : 0, r.voxel_leaf, r.points_noise, r.points_ground,
                          r.stable_matches, static_cast<unsigned>(r.degenerate_position),
@@ -62,6 +63,7 @@ bool HealthCsvWriter::WriteRobustness(const ScanResult& r) {
     return written;
   };
   ok = ok && block(r.position_eigenvalues, r.position_axes) && block(r.rotation_eigenvalues, r.rotation_axes);
+  ok = ok && std::fprintf(file_, ",%llu", static_cast<unsigned long long>(r.map_bytes)) >= 0;
   return ok && std::fputc('\n', file_) != EOF;
 }
 

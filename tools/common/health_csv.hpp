@@ -1,7 +1,8 @@
 // The per-scan health table `sextant run --health` writes: one row per ScanResult with every
 // field (the deskewed cloud as its size, the state as its values and the covariance as the
 // standard deviations of its diagonal), plus the engine time spent on the scan and the process's
-// resident memory when the row was written (rss_mb: flatness over long runs).
+// resident memory when the row was written (rss_mb: flatness over long runs) and the map's own
+// bytes (map_bytes: what of rss_mb the map accounts for).
 #pragma once
 
 #include <cstdio>

@@ -129,6 +129,7 @@ struct ScanResult {
   /// flags a direction the scan did not constrain (degeneracy).
   std::array<double, 6> information_eigenvalues{};
   std::uint64_t map_points = 0;     ///< points in the map after the insert
+  std::uint64_t map_bytes = 0;      ///< bytes the map holds after the insert (its MemoryUsage)
   double residual_rms = 0.0;        ///< m: RMS of the point-to-plane residuals at the last iterate
   /// Largest over smallest information eigenvalue (1 = isotropic; capped at 1e15 when a
   /// direction is unconstrained; 0 without update).

@@ -698,6 +698,7 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
   }
   const Clock::time_point t4 = Clock::now();
   result.map_points = map_->ValidSize();
+  result.map_bytes = map_->MemoryUsage();
   result.state = estimator::ToPublicState(state_, covariance_, t_end);
   for (std::size_t i = 0; i < points_f.size(); ++i) {
     Point p = scan.points[source[i]];

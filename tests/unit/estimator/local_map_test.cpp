@@ -1,10 +1,14 @@
 // The local map cube keeps the map bounded while the sensor travels (issue #9, memory flatness):
 // a sensor driving 4 km in a straight line, inserting a ring of ground and wall points within
-// det_range at every step, with the cube's box deletes applied as the engine applies them.
+// det_range at every step, with the cube's box deletes applied as the engine applies them. The
+// map's own storage (MemoryUsage) must stay flat over that drive too: the points deleted behind
+// the cube have to give their storage back (the ikd-Tree's pool compaction, iVox's blocks).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -34,6 +38,73 @@ bool Inside(const map::MapPoint& p, const LocalMapCube& cube) {
   return p.x >= cube.min().x() && p.x <= cube.max().x() && p.y >= cube.min().y() && p.y <= cube.max().y() &&
          p.z >= cube.min().z() && p.z <= cube.max().z();
 }
+
+// Largest value of `v` over [from, to).
+double PeakOf(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  return *std::max_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
+struct DriveTrace {
+  std::vector<double> valid;   // map points after each step
+  std::vector<double> bytes;   // MemoryUsage after each step
+  double inserted = 0.0;       // points the scans offered in total
+};
+
+// The 4 km drive of the test below on `config`'s map: 200 steps of 20 m.
+DriveTrace Drive(const map::MapConfig& config, double det_range) {
+  auto made = map::MakePointMap(config);
+  EXPECT_TRUE(made) << made.status().ToString();
+  DriveTrace trace;
+  if (!made) return trace;
+  map::PointMap& map = **made;
+  LocalMapCube cube(static_cast<double>(config.cube_side_length), det_range);
+  for (int step = 0; step < 200; ++step) {
+    const double x = 20.0 * step;
+    for (const map::Box& box : cube.Update(Eigen::Vector3d(x, 0.0, 0.0))) map.DeleteBox(box);
+    const std::vector<map::MapPoint> scan = ScanAround(x, det_range);
+    map.InsertDownsampled(scan.data(), scan.size(), config.filter_size_map);
+    map.Sync();  // a parallel rebuild lands before the sample: the trace does not depend on timing
+    trace.inserted += static_cast<double>(scan.size());
+    trace.valid.push_back(static_cast<double>(map.ValidSize()));
+    trace.bytes.push_back(static_cast<double>(map.MemoryUsage()));
+  }
+  return trace;
+}
+
+struct StorageCase {
+  const char* name;
+  map::MapType type;
+  map::RebuildMode rebuild;
+};
+
+void PrintTo(const StorageCase& c, std::ostream* os) { *os << c.name; }
+
+class LocalMapStorage : public ::testing::TestWithParam<StorageCase> {};
+
+// Flat ±10 % (the issue's gate, on the map's own bytes): the peak of the last quarter of the drive
+// against the peak of the second quarter (both well after the cube first moved). Storage that
+// deletes never returned would grow with the distance driven: by the last quarter the scans have
+// offered several cubes' worth of points (an ikd-Tree that never rebuilds, so never frees the
+// nodes the cube deleted, goes from 4.0 to 7.6 MB here and fails).
+TEST_P(LocalMapStorage, MapBytesStayFlatWhileTheCubeMoves) {
+  map::MapConfig config;
+  config.type = GetParam().type;
+  config.ikd.rebuild_mode = GetParam().rebuild;
+  config.cube_side_length = 200.0F;
+  const DriveTrace trace = Drive(config, 40.0);
+  ASSERT_EQ(trace.bytes.size(), 200U);
+  const double early = PeakOf(trace.bytes, 50, 100);
+  const double late = PeakOf(trace.bytes, 150, 200);
+  EXPECT_LE(late, 1.1 * early) << "map bytes peak " << early << " -> " << late;
+  EXPECT_GE(late, 0.9 * early) << "map bytes peak " << early << " -> " << late;
+  EXPECT_GT(trace.inserted, 4.0 * PeakOf(trace.valid, 150, 200));  // the drive offered far more than one cube
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Maps, LocalMapStorage,
+    ::testing::Values(StorageCase{"IkdParallel", map::MapType::kIkdTree, map::RebuildMode::kParallel},
+                      StorageCase{"IVox", map::MapType::kIVox, map::RebuildMode::kParallel}),
+    [](const ::testing::TestParamInfo<StorageCase>& p) { return std::string(p.param.name); });
 
 TEST(LocalMapCube, KeepsTheMapInsideTheCubeAndItsSizeFlatOverALongDrive) {
   const double side = 200.0;

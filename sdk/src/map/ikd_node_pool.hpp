@@ -7,7 +7,12 @@
 #include <memory>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "map/ikd_box_code.hpp"
+#include "map/map_geometry.hpp"
 #include "map/point_map.hpp"
 
 namespace sextant::map {
@@ -33,6 +38,10 @@ struct IkdNode {
   /// A box containing every valid point of the sub-tree (conservative: up to ~0.4 % of each
   /// face's offset from p looser than the tight box; empty: min > max).
   Box box() const { return DecodeBox(range, p); }
+  /// BoxDist2(box(), q), bit for bit (same per-axis operations, same summation order).
+  float BoxDist2To(const MapPoint& q) const;
+  /// Whether box() contains q (exactly as InBox(box(), q)).
+  bool BoxContains(const MapPoint& q) const;
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -59,6 +68,59 @@ inline constexpr std::uint8_t kLabelMask = kNodeDeleted | kNodeTreeDeleted;
 // Set whenever a child is linked outside a build (InsertAt); builds and copies write 0.
 inline constexpr std::uint8_t kEscapeLeft = 4U;
 inline constexpr std::uint8_t kEscapeRight = 8U;
+
+// The pruning test of every search step. With SSE2 the six codes are widened to floats by two
+// unpacks (a code is the upper half of a float) and the three axes are done at once: half the
+// instructions of the scalar form. Lane 3 (neighbouring fields) is masked to zero.
+#if defined(__SSE2__)
+namespace ikd_simd {
+/// min and max faces of the node's decoded box in lanes 0..2 (lane 3: 0).
+struct Faces {
+  __m128 lo;
+  __m128 hi;
+};
+inline Faces DecodeFaces(const char* node) {
+  const __m128i zero = _mm_setzero_si128();
+  const __m128 keep3 = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+  const __m128i min_codes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(node));
+  const __m128i max_codes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(node + 6));
+  const __m128 min_off = _mm_and_ps(_mm_castsi128_ps(_mm_unpacklo_epi16(zero, min_codes)), keep3);
+  const __m128 max_off = _mm_and_ps(_mm_castsi128_ps(_mm_unpacklo_epi16(zero, max_codes)), keep3);
+  const __m128 ref = _mm_and_ps(_mm_loadu_ps(reinterpret_cast<const float*>(node + 20)), keep3);
+  return {_mm_add_ps(ref, min_off), _mm_add_ps(ref, max_off)};
+}
+}  // namespace ikd_simd
+#endif
+
+inline float IkdNode::BoxDist2To(const MapPoint& q) const {
+#if defined(__SSE2__)
+  static_assert(offsetof(IkdNode, range) == 0 && offsetof(IkdNode, p) == 20,
+                "the loads below read [0, 16), [6, 22) and [20, 36) of the node");
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(this));
+  const __m128 qv = _mm_set_ps(0.0F, q.z, q.y, q.x);
+  const __m128 lo = f.lo;
+  const __m128 hi = f.hi;
+  const __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(lo, qv), _mm_sub_ps(qv, hi)), _mm_setzero_ps());
+  const __m128 d2 = _mm_mul_ps(d, d);
+  __m128 sum = _mm_add_ss(d2, _mm_shuffle_ps(d2, d2, 0x55));  // x + y
+  sum = _mm_add_ss(sum, _mm_movehl_ps(d2, d2));                // + z
+  return _mm_cvtss_f32(sum);
+#else
+  return BoxDist2(box(), q);
+#endif
+}
+
+inline bool IkdNode::BoxContains(const MapPoint& q) const {
+#if defined(__SSE2__)
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(this));
+  const __m128 qv = _mm_set_ps(0.0F, q.z, q.y, q.x);
+  // q >= lo and q <= hi on all lanes (lane 3: 0 >= 0 and 0 <= 0; NaN-free inputs).
+  const __m128 ok = _mm_and_ps(_mm_cmpge_ps(qv, f.lo), _mm_cmple_ps(qv, f.hi));
+  return _mm_movemask_ps(ok) == 0xF;
+#else
+  return InBox(box(), q);
+#endif
+}
 
 inline std::uint32_t IkdNode::pack() const { return static_cast<std::uint32_t>(flags) >> kPackShift; }
 inline void IkdNode::set_pack(std::uint32_t v) {

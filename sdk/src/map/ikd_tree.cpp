@@ -40,6 +40,7 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
 // Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
 // unchanged face could round it further out at every insert).
 void ExpandCode(IkdNode& node, const MapPoint& p) {
+  if (node.BoxContains(p)) return;  // the common case on the upper levels
   const Box b = node.box();
   const float lo[3] = {b.min.x, b.min.y, b.min.z};
   const float hi[3] = {b.max.x, b.max.y, b.max.z};
@@ -293,10 +294,11 @@ std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
   return i;
 }
 
-// Rebuilds free nodes into the pool (a rebuilt sub-tree takes fresh consecutive indices); when
-// more than 1/kCompactDivisor of the live count is free, move the live nodes into a fresh pool so
-// that the memory goes back to the system. The bound keeps free nodes from costing more than
-// 48 / 8 = 6 B per live node; a compaction copies the live nodes once per live / 8 nodes freed.
+// Rebuilds free nodes into the pool (a rebuilt sub-tree takes fresh consecutive indices). When
+// more than live / kCompactDivisor nodes are free (6 B per live node at most), copy the live nodes
+// into a fresh pool, dropping sub-trees with nothing valid (lazily deleted ones no rebuild has
+// reached); the old chunks go back to the system. A copy needs live / 8 nodes freed since the
+// last one, so copying costs O(1) per freed node.
 void IkdTree::MaybeCompact() {
   if (JobActive()) return;
   const std::size_t free = pool_.FreeCount();
@@ -304,6 +306,7 @@ void IkdTree::MaybeCompact() {
   IkdNodePool fresh;
   root_ = CopyRec(root_, fresh);
   pool_ = std::move(fresh);
+  ++counters_.compactions;
 }
 
 void IkdTree::Sync() {
@@ -396,11 +399,16 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   }
   DeleteRec(node.left, r, removed);
   DeleteRec(node.right, r, removed);
-  // Only the deleted count changes: the box may stay as it is (a box of more points than are left
-  // is still a correct, conservative bound; a rebuild tightens it). Re-coding it
-  // would cost more than the pruning it buys.
+  // A point delete only counts: the box may stay (a box of more points than are left is still a
+  // correct, conservative bound; a rebuild tightens it) and one point barely shrinks it.
+  // A region delete re-codes it: a stale box would keep intersecting later deletes (the LIO
+  // workload's box deletes follow the pose) and searches.
   if (removed != before) {
-    node.invalid += static_cast<std::uint32_t>(removed - before);
+    if (r.point_only) {
+      node.invalid += static_cast<std::uint32_t>(removed - before);
+    } else {
+      Update(n);
+    }
     NoteCandidate(n);
   }
   path_.pop_back();
@@ -546,6 +554,7 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
     if (!IsFinite(points[i])) continue;
     Region r;
     r.box = {points[i], points[i]};
+    r.point_only = true;
     n += DeleteRegion(r);
   }
   counters_.deleted += n;
@@ -574,7 +583,7 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
       if (c == kNilNode) continue;
       const IkdNode& child = pool_[c];
       if (child.invalid == child.size) continue;
-      const float d = BoxDist2(child.box(), q);
+      const float d = child.BoxDist2To(q);
       if (d > best.Bound()) continue;
       if (near == kNilNode) {
         near = c;
@@ -619,7 +628,7 @@ void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
 void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
   if (c == kNilNode) return;
   const IkdNode& child = pool_[c];
-  if (child.invalid != child.size && BoxDist2(child.box(), q) <= best.Bound()) KnnRec(c, q, best);
+  if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, q, best);
 }
 
 void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
@@ -642,14 +651,14 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   KBest best(out, k, MaxDist2(max_dist));
   if (root_ == kNilNode || k == 0 || !IsFinite(query)) return;
   const IkdNode& root = pool_[root_];
-  if (root.invalid == root.size || BoxDist2(root.box(), query) > best.Bound()) return;
+  if (root.invalid == root.size || root.BoxDist2To(query) > best.Bound()) return;
   KnnRec(root_, query, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,
                         std::vector<Neighbor>& out) const {
   const IkdNode& node = pool_[n];
-  if (node.invalid == node.size || BoxDist2(node.box(), q) > r2) return;
+  if (node.invalid == node.size || node.BoxDist2To(q) > r2) return;
   if ((node.flags & kNodeDeleted) == 0) {
     const float d2 = Dist2(q, node.p);
     if (d2 <= r2) out.push_back({node.p, d2, node.id()});

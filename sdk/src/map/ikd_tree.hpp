@@ -54,6 +54,7 @@ class IkdTree final : public PointMap {
     PointId except = 0;
     bool use_cube = false;
     bool use_except = false;
+    bool point_only = false;  // a point-wise delete (DeletePoints): boxes are not re-coded
   };
   /// One modification, recorded while a parallel rebuild runs, replayed onto its result.
   struct LoggedOp {

@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "map/ikd_box_code.hpp"
+#include "map/ikd_node_pool.hpp"
+#include "map/map_geometry.hpp"
 #include "map_test_support.hpp"
 
 namespace sextant::map {
@@ -95,6 +97,27 @@ TEST(IkdBoxCode, EmptyAndInfiniteBoxesSurvive) {
   const Box huge = DecodeBox(EncodeBox({{-big, 0, 0}, {big, 0, 0}}, ref), ref);
   EXPECT_LE(huge.min.x, -big);
   EXPECT_GE(huge.max.x, big);
+}
+
+// The node's (SSE2 when available) pruning distance equals the scalar BoxDist2 of its decoded box
+// bit for bit, for boxes of every size, empty ones and queries inside and outside.
+TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {
+  Rng rng(11);
+  for (int i = 0; i < 100000; ++i) {
+    IkdNode node;
+    node.p = testing::UniformPoint(rng, 200.0F);
+    node.size = static_cast<std::uint32_t>(rng());  // neighbouring fields must not matter
+    node.invalid = static_cast<std::uint32_t>(rng());
+    node.left = static_cast<std::uint32_t>(rng());
+    const float s = std::pow(10.0F, testing::Uniform(rng, -4.0F, 2.0F));
+    const Box b = testing::RandomBox(rng, 200.0F, s);
+    node.range = (rng() % 16 == 0) ? BoxCode{} : EncodeBox(b, node.p);
+    const MapPoint q = (rng() % 2 == 0) ? testing::UniformPoint(rng, 200.0F)
+                                        : MapPoint{b.min.x + s * 0.5F, b.min.y, b.max.z};
+    const float want = BoxDist2(node.box(), q);
+    const float got = node.BoxDist2To(q);
+    ASSERT_EQ(got, want) << "i " << i;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // ikd-Tree specifics: rebuild timing never changes results, balance, memory, instances, threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -112,6 +113,39 @@ TEST(IkdTree, MemoryIsSmallAndReturnedAfterDeletesAndRebuild) {
                 static_cast<int>(mode), per_point, pts.size(), removed, full, after);
     EXPECT_EQ(tree.StoredSize(), tree.ValidSize()) << "deleted nodes reclaimed by the rebuild";
     EXPECT_LT(after, full / 4);
+    EXPECT_TRUE(tree.CheckInvariants());
+  }
+}
+
+// The demo workload's pattern in small (inserts, point-wise deletes of random stored points, box
+// deletes) for long enough that rebuilds and compactions cycle many times: the memory per *valid*
+// point (what a user stores) stays under the 64 B gate whenever it is sampled (60 B at worst when
+// written, 48 B nodes + free and lazily deleted ones).
+TEST(IkdTree, BytesPerValidPointStayBoundedUnderInsertsAndDeletes) {
+  for (RebuildMode mode : {RebuildMode::kParallel, RebuildMode::kInline}) {
+    IkdTree tree(Mode(mode));
+    Rng rng(31);
+    std::vector<MapPoint> inserted = testing::UniformCloud(rng, 20000, 5.0F);
+    tree.Insert(inserted.data(), inserted.size());
+    double worst = 0.0;
+    for (int round = 1; round <= 300; ++round) {
+      const auto batch = testing::UniformCloud(rng, 200, 5.0F);
+      tree.Insert(batch.data(), batch.size());
+      inserted.insert(inserted.end(), batch.begin(), batch.end());
+      for (int i = 0; i < 100; ++i) tree.DeletePoints(&inserted[rng() % inserted.size()], 1);
+      if (round % 100 == 0) tree.DeleteBox(testing::RandomBox(rng, 5.0F, 0.75F));
+      if (round % 10 == 0) {
+        tree.Sync();
+        const double per_valid =
+            static_cast<double>(tree.MemoryUsage()) / static_cast<double>(tree.ValidSize());
+        worst = std::max(worst, per_valid);
+      }
+    }
+    std::printf("[ info ] mode %d: worst %.1f B per valid point, %zu valid, %zu stored, %llu compactions\n",
+                static_cast<int>(mode), worst, tree.ValidSize(), tree.StoredSize(),
+                static_cast<unsigned long long>(tree.Counters().compactions));
+    EXPECT_LE(worst, 64.0) << "issue #7: <= 64 B per stored point";
+    EXPECT_GT(tree.Counters().compactions, 0U) << "the run must exercise compaction";
     EXPECT_TRUE(tree.CheckInvariants());
   }
 }

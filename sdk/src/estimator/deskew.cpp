@@ -11,24 +11,31 @@ namespace sextant::estimator {
 namespace {
 
 // Exp(φ)·v by Rodrigues on the vector (no 3×3 matrix built): v + a·(φ×v) + b·φ×(φ×v), with
-// a = sin θ/θ, b = (1 − cos θ)/θ².
-Eigen::Vector3d RotateByExp(const Eigen::Vector3d& phi, const Eigen::Vector3d& v) {
-  const double t2 = phi.squaredNorm();
-  double a = 0.0;
-  double b = 0.0;
-  if (t2 < 1e-2) {
-    // θ < 0.1 rad (the usual rotation between IMU samples): the series to θ⁸, whose first
-    // omitted terms (θ¹⁰/11!, θ¹⁰/12!) are below 3e-18, without sqrt, sin and cos per point.
-    a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
-    b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
-  } else {
-    const double theta = std::sqrt(t2);
-    a = std::sin(theta) / theta;
-    b = (1.0 - std::cos(theta)) / t2;
+// a = sin θ/θ, b = (1 − cos θ)/θ². The coefficients depend on the time only: points sharing a
+// firing time (a Livox shot's lines) share them.
+struct ExpRotation {
+  Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+  double a = 1.0;
+  double b = 0.5;
+
+  explicit ExpRotation(const Eigen::Vector3d& rotation_vector) : phi(rotation_vector) {
+    const double t2 = phi.squaredNorm();
+    if (t2 < 1e-2) {
+      // θ < 0.1 rad (the usual rotation between IMU samples): the series to θ⁸, whose first
+      // omitted terms (θ¹⁰/11!, θ¹⁰/12!) are below 3e-18, without sqrt, sin and cos per point.
+      a = 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)));
+      b = 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))));
+    } else {
+      const double theta = std::sqrt(t2);
+      a = std::sin(theta) / theta;
+      b = (1.0 - std::cos(theta)) / t2;
+    }
   }
-  const Eigen::Vector3d c = phi.cross(v);
-  return v + a * c + b * phi.cross(c);
-}
+  Eigen::Vector3d Rotate(const Eigen::Vector3d& v) const {
+    const Eigen::Vector3d c = phi.cross(v);
+    return v + a * c + b * phi.cross(c);
+  }
+};
 
 // One knot seen from the LiDAR frame at the scan end: a point p_imu(t) at τ after the knot maps to
 //   p_lidar_end = M·Exp(ω τ)·p_imu + c + V τ + A τ²
@@ -91,16 +98,29 @@ void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& k
   const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end, state);
   const Eigen::Matrix3d& r_li = state.extrinsic_rotation;
   const Eigen::Vector3d& p_li = state.extrinsic_translation;
+  // Per distinct point time (consecutive points often share one): the knot, the rotation and the
+  // drift (V + A τ) τ; the same arithmetic as per point, so the result is bit-identical.
   std::size_t hint = 0;
+  TimeNs last_t = 0;
+  bool have_last = false;
+  ExpRotation rotation(Eigen::Vector3d::Zero());
+  Eigen::Vector3d drift = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < scan.points.size(); ++i) {
     const Point& pt = scan.points[i];
     const TimeNs t = PointTime(scan.start_time, pt);
-    hint = KnotIndex(end_knots, t, hint);
+    if (!have_last || t != last_t) {
+      hint = KnotIndex(end_knots, t, hint);
+      const EndFrameKnot& k = end_knots[hint];
+      const double tau = NsToSeconds(t - k.t);
+      rotation = ExpRotation(k.omega * tau);
+      drift = (k.v + k.a * tau) * tau;
+      last_t = t;
+      have_last = true;
+    }
     const EndFrameKnot& k = end_knots[hint];
-    const double tau = NsToSeconds(t - k.t);
     const Eigen::Vector3d imu_t = r_li * Eigen::Vector3d(pt.x, pt.y, pt.z) + p_li;
     // Into the world at the point's time, then into the LiDAR frame at the end (one knot matrix).
-    (*out)[i] = (k.m * RotateByExp(k.omega * tau, imu_t) + k.c + (k.v + k.a * tau) * tau).cast<float>();
+    (*out)[i] = (k.m * rotation.Rotate(imu_t) + k.c + drift).cast<float>();
   }
 }
 

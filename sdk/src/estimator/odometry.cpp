@@ -136,7 +136,7 @@ class OdometryImpl final : public Odometry {
   void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result,
                  std::vector<std::uint8_t>* ground);
   bool GroundWeighted() const { return config_.ground_weight != 1.0; }
-  std::vector<std::uint32_t> Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result);
+  void Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result, std::vector<std::uint32_t>* kept);
   void InsertIntoMap(const std::vector<Eigen::Vector3d>& points);
   void ResetImuRatePose();
   Status CheckScanClock(const Scan& scan);
@@ -151,6 +151,7 @@ class OdometryImpl final : public Odometry {
   estimator::ScanMatcherOptions matcher_;
   estimator::IteratedUpdateOptions update_;
   preprocess::AdaptiveVoxelFilter adaptive_voxel_;
+  preprocess::VoxelFilter voxel_filter_;  // filter_size_surf (adaptive_voxel off)
   preprocess::RingDecimator decimator_;
   preprocess::RangeImageConfig segmentation_;
   estimator::WorkerPool pool_;  // the matcher's threads, started once
@@ -185,6 +186,7 @@ class OdometryImpl final : public Odometry {
   std::vector<std::uint32_t> kept_index_;
   std::vector<std::uint8_t> decimated_;  // per scan point: skipped by point_filter_num (segmentation only)
   std::vector<Eigen::Vector3f> deskewed_;
+  std::vector<std::uint32_t> voxel_kept_;  // indices into deskewed_ the voxel filter keeps
   std::vector<double> point_weights_;  // ground_weight: per matched point of the current scan
   std::vector<estimator::NearbyMapPoints> nearby_;  // per update point: map points its last search found
   // lidar_only: the body rate of the constant-velocity model and whether a scan was seen.
@@ -432,8 +434,11 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   }
   std::vector<Eigen::Vector3f>& deskewed = deskewed_;
   estimator::DeskewScan(kept, t_end, knots, state_, &deskewed);
-  const std::vector<std::uint32_t> voxel = Downsample(deskewed, result);
+  std::vector<std::uint32_t>& voxel = voxel_kept_;
+  Downsample(deskewed, result, &voxel);
   std::vector<Eigen::Vector3f> out;
+  out.reserve(voxel.size());
+  source->reserve(voxel.size());
   point_weights_.clear();
   for (std::uint32_t v : voxel) {
     out.push_back(deskewed[v]);
@@ -473,13 +478,15 @@ void OdometryImpl::DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index,
   if (noise.skipped) ++counters_.scans_segmentation_skipped;
 }
 
-std::vector<std::uint32_t> OdometryImpl::Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result) {
+void OdometryImpl::Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result,
+                              std::vector<std::uint32_t>* kept) {
   if (!config_.adaptive_voxel) {
     result->voxel_leaf = config_.filter_size_surf;
-    return preprocess::VoxelDownsample(deskewed, static_cast<float>(config_.filter_size_surf));
+    voxel_filter_.Downsample(deskewed, static_cast<float>(config_.filter_size_surf), kept);
+    return;
   }
   result->voxel_leaf = static_cast<double>(adaptive_voxel_.leaf());
-  return adaptive_voxel_.Filter(deskewed);
+  *kept = adaptive_voxel_.Filter(deskewed);
 }
 
 void OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points) {

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "preprocess/voxel_filter.hpp"
+
 namespace sextant::preprocess {
 
 /// Settings. Thread-safety: a plain value.
@@ -38,6 +40,7 @@ class AdaptiveVoxelFilter {
  private:
   AdaptiveVoxelConfig config_;
   float leaf_;
+  VoxelFilter filter_;  // its buffers are reused scan after scan
 };
 
 }  // namespace sextant::preprocess

@@ -1,17 +1,12 @@
 #include "preprocess/voxel_filter.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numeric>
 
 namespace sextant::preprocess {
 namespace {
 
-struct Keyed {
-  std::int64_t key;
-  float dist2;         // to the voxel centre
-  std::uint32_t index;
-};
+constexpr std::uint32_t kEmptySlot = 0xFFFFFFFFU;
+constexpr std::size_t kInitialSlots = 1024;
 
 // Packs three 21-bit voxel coordinates (±1 048 575 voxels per axis) into one key.
 std::int64_t VoxelKey(std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -27,74 +22,64 @@ std::int64_t FloorToInt(float v) {
   return static_cast<float>(i) > v ? i - 1 : i;
 }
 
-// The best point of each voxel: nearest its centre, ties to the lower index.
-bool Better(const Keyed& a, const Keyed& b) {
-  if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
-  return a.index < b.index;
+// splitmix64's finalizer: every key bit reaches the low bits the table indexes with.
+std::size_t Hash(std::int64_t key) {
+  std::uint64_t h = static_cast<std::uint64_t>(key);
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
+  return static_cast<std::size_t>(h ^ (h >> 31));
 }
-
-// An open-addressing table from voxel key to the voxel's best point so far. Which point wins a
-// voxel does not depend on the insertion order (Better is a total order), and the kept indices
-// are sorted at the end, so the result is the same as a sort by (key, dist2, index) would give.
-class VoxelTable {
- public:
-  // Starts small and doubles at half load: a scan has far fewer voxels than points, and a
-  // table that fits the cache is what makes this fast.
-  VoxelTable() { slots_.assign(1024, Keyed{0, 0.0F, kEmpty}); }
-  void Offer(const Keyed& k) {
-    Keyed& s = Find(k.key);
-    if (s.index == kEmpty) {
-      s = k;
-      if (2 * ++used_ > slots_.size()) Grow();
-    } else if (Better(k, s)) {
-      s = k;
-    }
-  }
-  std::vector<std::uint32_t> SortedIndices() const {
-    std::vector<std::uint32_t> kept;
-    for (const Keyed& s : slots_) {
-      if (s.index != kEmpty) kept.push_back(s.index);
-    }
-    std::sort(kept.begin(), kept.end());
-    return kept;
-  }
-
- private:
-  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFU;
-  Keyed& Find(std::int64_t key) {
-    const std::size_t mask = slots_.size() - 1;
-    std::size_t slot = Hash(key) & mask;
-    while (slots_[slot].index != kEmpty && slots_[slot].key != key) slot = (slot + 1) & mask;
-    return slots_[slot];
-  }
-  void Grow() {
-    std::vector<Keyed> old(2 * slots_.size(), Keyed{0, 0.0F, kEmpty});
-    old.swap(slots_);
-    for (const Keyed& k : old) {
-      if (k.index != kEmpty) Find(k.key) = k;
-    }
-  }
-  static std::size_t Hash(std::int64_t key) {
-    std::uint64_t h = static_cast<std::uint64_t>(key);  // splitmix64's finalizer: every key bit reaches the low bits
-    h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-  std::vector<Keyed> slots_;
-  std::size_t used_ = 0;
-};
 
 }  // namespace
 
-std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& points, float leaf) {
-  std::vector<std::uint32_t> kept;
+// Which point wins a voxel does not depend on the insertion order: (dist2, index) is a total order.
+void VoxelFilter::Offer(const Slot& s) {
+  Slot& slot = Find(s.key);
+  if (slot.index == kEmptySlot) {
+    slot = s;
+    used_.push_back(static_cast<std::uint32_t>(&slot - slots_.data()));
+    if (2 * used_.size() > slots_.size()) Grow();
+  } else if (s.dist2 < slot.dist2 || (s.dist2 == slot.dist2 && s.index < slot.index)) {
+    slot = s;
+  }
+}
+
+VoxelFilter::Slot& VoxelFilter::Find(std::int64_t key) {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t slot = Hash(key) & mask;
+  while (slots_[slot].index != kEmptySlot && slots_[slot].key != key) slot = (slot + 1) & mask;
+  return slots_[slot];
+}
+
+// Doubles the table (at half load) and re-files this scan's voxels; the size is kept for the
+// next scans, which then never grow unless they hold more voxels.
+void VoxelFilter::Grow() {
+  std::vector<Slot> old(2 * slots_.size(), Slot{0, 0.0F, kEmptySlot});
+  old.swap(slots_);
+  for (std::uint32_t& u : used_) {
+    Slot& s = Find(old[u].key);
+    s = old[u];
+    u = static_cast<std::uint32_t>(&s - slots_.data());
+  }
+}
+
+// Empties only the slots this scan filled: no pass over the whole table.
+void VoxelFilter::Clear() {
+  if (slots_.empty()) slots_.assign(kInitialSlots, Slot{0, 0.0F, kEmptySlot});
+  for (std::uint32_t u : used_) slots_[u].index = kEmptySlot;
+  used_.clear();
+}
+
+void VoxelFilter::Downsample(const std::vector<Eigen::Vector3f>& points, float leaf,
+                             std::vector<std::uint32_t>* kept) {
+  kept->clear();
   if (!(leaf > 0.0F)) {
     for (std::uint32_t i = 0; i < points.size(); ++i) {
-      if (points[i].allFinite()) kept.push_back(i);
+      if (points[i].allFinite()) kept->push_back(i);
     }
-    return kept;
+    return;
   }
-  VoxelTable table;
+  Clear();
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite()) continue;
@@ -104,9 +89,22 @@ std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& p
     const std::int64_t cz = FloorToInt(scaled.z());
     const Eigen::Vector3f cell(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz));
     const Eigen::Vector3f centre = (cell.array() + 0.5F) * leaf;
-    table.Offer({VoxelKey(cx, cy, cz), (p - centre).squaredNorm(), i});
+    Offer({VoxelKey(cx, cy, cz), (p - centre).squaredNorm(), i});
   }
-  return table.SortedIndices();
+  // Ascending without a sort: flag the winners, then read the flags in point order.
+  winner_.assign(points.size(), 0);
+  for (std::uint32_t u : used_) winner_[slots_[u].index] = 1;
+  kept->reserve(used_.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    if (winner_[i] != 0) kept->push_back(i);
+  }
+}
+
+std::vector<std::uint32_t> VoxelDownsample(const std::vector<Eigen::Vector3f>& points, float leaf) {
+  VoxelFilter filter;
+  std::vector<std::uint32_t> kept;
+  filter.Downsample(points, leaf, &kept);
+  return kept;
 }
 
 }  // namespace sextant::preprocess

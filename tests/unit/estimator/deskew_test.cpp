@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+
 #include "math/so3.hpp"
 
 namespace sextant::estimator {
@@ -80,6 +82,46 @@ TEST(Deskew, PoseAtInterpolatesWithConstantRates) {
   EXPECT_TRUE(r.isApprox(math::Exp(Eigen::Vector3d(0.1, 0, 0)), 1e-12));
   PoseAt({knot}, 0, &r, &p);  // before the first knot: extrapolated backwards from it
   EXPECT_NEAR(p.x(), -2.0, 1e-12);
+}
+
+TEST(Deskew, PointsSharingATimeMatchThePointAlone) {
+  // A Livox shot fires its lines at once: consecutive points share a time (and the per-time work).
+  // Each must come out bit-identical to the same point deskewed in a scan of its own, including
+  // when the times step back and forth across knots.
+  NavState state;
+  state.extrinsic_rotation = math::Exp(Eigen::Vector3d(0.05, -0.02, 0.1));
+  state.extrinsic_translation = Eigen::Vector3d(0.1, 0.0, 0.2);
+  std::vector<ImuKnot> knots;
+  for (int k = 0; k <= 4; ++k) {
+    ImuKnot knot;
+    knot.t = k * 25'000'000LL;
+    TruePose(NsToSeconds(knot.t), &knot.rotation, &knot.position);
+    knot.velocity = Eigen::Vector3d(1.0, 0.5, 0.0);
+    knot.accel_world = Eigen::Vector3d(0.2 * k, 0.0, 0.1);
+    knot.omega = Eigen::Vector3d(0.1 * k, 0.0, 1.0 + 5.0 * k);  // some steps above 0.1 rad
+    knots.push_back(knot);
+  }
+  Scan scan;
+  const std::uint32_t times[] = {0, 0, 0, 30'000'000, 30'000'000, 10'000'000, 99'000'000, 99'000'000, 30'000'000};
+  for (std::size_t i = 0; i < std::size(times); ++i) {
+    Point pt;
+    pt.x = 3.0F + 0.5F * static_cast<float>(i);
+    pt.y = -1.0F + 0.25F * static_cast<float>(i);
+    pt.z = 0.3F;
+    pt.time_offset_ns = times[i];
+    scan.points.push_back(pt);
+  }
+  const TimeNs end = 100'000'000;
+  const std::vector<Eigen::Vector3f> together = DeskewScan(scan, end, knots, state);
+  ASSERT_EQ(together.size(), scan.points.size());
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    Scan alone;
+    alone.points = {scan.points[i]};
+    const Eigen::Vector3f single = DeskewScan(alone, end, knots, state).front();
+    EXPECT_EQ(together[i], single) << "point " << i;
+    const Eigen::Vector3f raw(scan.points[i].x, scan.points[i].y, scan.points[i].z);
+    EXPECT_GT((together[i] - raw).norm(), 1e-3F) << "point " << i;  // it was moved
+  }
 }
 
 }  // namespace

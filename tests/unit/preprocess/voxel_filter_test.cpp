@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <random>
+#include <tuple>
 
 namespace sextant::preprocess {
 namespace {
@@ -24,6 +31,56 @@ TEST(VoxelDownsample, TiesGoToTheLowerIndexAndNonFiniteIsDropped) {
 TEST(VoxelDownsample, NegativeCoordinatesUseTheirOwnCubes) {
   const std::vector<Eigen::Vector3f> points = {{-0.1F, 0.5F, 0.5F}, {0.1F, 0.5F, 0.5F}};
   EXPECT_EQ(VoxelDownsample(points, 1.0F).size(), 2u);  // floor, not truncation toward zero
+}
+
+// Uniform in [lo, hi) from the engine's raw 64-bit output (std::uniform_real_distribution is
+// implementation-defined).
+float Uniform(std::mt19937_64& rng, float lo, float hi) {
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return lo + static_cast<float>(u) * (hi - lo);
+}
+
+std::vector<Eigen::Vector3f> RandomCloud(std::mt19937_64& rng, std::size_t n, float extent) {
+  std::vector<Eigen::Vector3f> points(n);
+  for (Eigen::Vector3f& p : points) p = {Uniform(rng, -extent, extent), Uniform(rng, -extent, extent), Uniform(rng, -extent, extent)};
+  return points;
+}
+
+// The definition by brute force: per cube (floor of p / leaf), the point nearest the centre,
+// ties to the lower index; then ascending.
+std::vector<std::uint32_t> Reference(const std::vector<Eigen::Vector3f>& points, float leaf) {
+  std::map<std::tuple<long, long, long>, std::pair<float, std::uint32_t>> best;
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f s = points[i] / leaf;
+    const auto key = std::make_tuple(static_cast<long>(std::floor(s.x())), static_cast<long>(std::floor(s.y())),
+                                     static_cast<long>(std::floor(s.z())));
+    const Eigen::Vector3f centre(static_cast<float>(std::get<0>(key)), static_cast<float>(std::get<1>(key)),
+                                 static_cast<float>(std::get<2>(key)));
+    const float d2 = (points[i] - (centre.array() + 0.5F).matrix() * leaf).squaredNorm();
+    auto [it, inserted] = best.try_emplace(key, d2, i);
+    if (!inserted && d2 < it->second.first) it->second = {d2, i};
+  }
+  std::vector<std::uint32_t> kept;
+  for (const auto& [key, v] : best) kept.push_back(v.second);
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+TEST(VoxelFilter, ReusedAcrossScansOfChangingSizeMatchesTheDefinition) {
+  // One filter for a large scan (its table grows several times), a small one (the big table is
+  // only partly cleared), then a large one again: each result is the brute-force definition's.
+  std::mt19937_64 rng(42);
+  VoxelFilter filter;
+  std::vector<std::uint32_t> kept;
+  for (const std::size_t n : {20000U, 300U, 20000U, 0U, 5000U}) {
+    const std::vector<Eigen::Vector3f> points = RandomCloud(rng, n, 20.0F);
+    filter.Downsample(points, 0.5F, &kept);
+    const std::vector<std::uint32_t> expected = Reference(points, 0.5F);
+    EXPECT_EQ(kept, expected) << n << " points";
+    if (n > 1000) {
+      EXPECT_LT(kept.size(), n);  // the voxels really merge points
+    }
+  }
 }
 
 }  // namespace

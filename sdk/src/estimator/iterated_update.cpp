@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -25,45 +26,66 @@ StateVector InverseIterateJacobianTimes(const StateVector& delta, const StateVec
 // extrinsic) blocks, so the products below skip the rest.
 std::vector<Eigen::Index> ActiveColumns(const MeasurementBatch& batch) {
   std::vector<Eigen::Index> active;
+  const Eigen::Index rows = batch.h.rows();
   for (Eigen::Index c = 0; c < kDof; ++c) {
-    if ((batch.h.col(c).array() != 0.0).any()) active.push_back(c);
+    const double* col = batch.h.col(c).data();
+    const double* end = col + rows;
+    if (std::find_if(col, end, [](double v) { return v != 0.0; }) != end) active.push_back(c);
   }
   return active;
 }
 
+// Active columns gathered for Information: raw pointers into H and a local lower triangle.
+struct Accumulator {
+  static constexpr auto kSide = static_cast<std::size_t>(kDof);
+  std::array<const double*, kSide> cols{};
+  std::array<double, kSide * kSide> lower{};  // (a, b), b <= a, at a * kSide + b
+  std::array<double, kSide> rhs{};
+};
+
+// Sums of the rows of `batch` over n active columns; N = n known at compile time (0: not).
+template <std::size_t N>
+void Accumulate(const MeasurementBatch& batch, double default_variance, std::size_t n, Accumulator* acc) {
+  if constexpr (N != 0) n = N;
+  const bool per_row = batch.variance.size() == batch.z.size();
+  const double* z = batch.z.data();
+  std::array<double, Accumulator::kSide> row{};
+  for (Eigen::Index j = 0; j < batch.z.size(); ++j) {
+    const double w = 1.0 / (per_row ? batch.variance(j) : default_variance);
+    for (std::size_t i = 0; i < n; ++i) row[i] = acc->cols[i][j];
+    for (std::size_t a = 0; a < n; ++a) {
+      const double wa = w * row[a];
+      double* out = &acc->lower[a * Accumulator::kSide];
+      for (std::size_t b = 0; b <= a; ++b) out[b] += wa * row[b];
+      acc->rhs[a] += wa * z[j];
+    }
+  }
+}
+
 // HᵀR⁻¹H and HᵀR⁻¹z, summed in measurement order (deterministic). Entries of inactive columns
 // are exactly zero, as the full product would give. Every entry sees the same products in the same
-// order as the plain triple loop; the active columns are read through raw pointers into a local
-// lower triangle because this runs over every measurement at every iterate.
+// order as the plain triple loop over (j, a, b); the common active sets (the pose: 6 columns, with
+// the extrinsic: 12) get loops of fixed length because this runs over every row at every iterate.
 void Information(const MeasurementBatch& batch, double default_variance, StateMatrix* hth,
                  StateVector* htz) {
   hth->setZero();
   htz->setZero();
   const std::vector<Eigen::Index> active = ActiveColumns(batch);
   const std::size_t n = active.size();
-  constexpr auto kSide = static_cast<std::size_t>(kDof);
-  std::array<const double*, kSide> cols{};
-  for (std::size_t i = 0; i < n; ++i) cols[i] = batch.h.col(active[i]).data();
-  std::array<double, kSide * kSide> lower{};  // (a, b), b <= a, at a * kSide + b
-  std::array<double, kSide> rhs{};
-  std::array<double, kSide> row{};
-  const bool per_row = batch.variance.size() == batch.z.size();
-  const double* z = batch.z.data();
-  for (Eigen::Index j = 0; j < batch.z.size(); ++j) {
-    const double w = 1.0 / (per_row ? batch.variance(j) : default_variance);
-    for (std::size_t i = 0; i < n; ++i) row[i] = cols[i][j];
-    for (std::size_t a = 0; a < n; ++a) {
-      const double wa = w * row[a];
-      double* out = &lower[a * kSide];
-      for (std::size_t b = 0; b <= a; ++b) out[b] += wa * row[b];
-      rhs[a] += wa * z[j];
-    }
+  Accumulator acc;
+  for (std::size_t i = 0; i < n; ++i) acc.cols[i] = batch.h.col(active[i]).data();
+  if (n == 6) {
+    Accumulate<6>(batch, default_variance, n, &acc);
+  } else if (n == 12) {
+    Accumulate<12>(batch, default_variance, n, &acc);
+  } else {
+    Accumulate<0>(batch, default_variance, n, &acc);
   }
   for (std::size_t a = 0; a < n; ++a) {
-    (*htz)(active[a]) = rhs[a];
+    (*htz)(active[a]) = acc.rhs[a];
     for (std::size_t b = 0; b <= a; ++b) {
-      (*hth)(active[a], active[b]) = lower[a * kSide + b];
-      (*hth)(active[b], active[a]) = lower[a * kSide + b];
+      (*hth)(active[a], active[b]) = acc.lower[a * Accumulator::kSide + b];
+      (*hth)(active[b], active[a]) = acc.lower[a * Accumulator::kSide + b];
     }
   }
 }

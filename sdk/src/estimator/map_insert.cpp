@@ -42,6 +42,12 @@ bool CubeHeldBetter(const map::MapPoint& w, const NearbyMapPoints& nearby, float
   const double wd = map::CubeCentreDist2(w, key, resolution);
   for (std::size_t k = 0; k < nearby.count; ++k) {
     const map::MapPoint& q = nearby.points[k];
+    // Two points of one cube are less than `resolution` apart on each axis, and rounding the
+    // difference keeps it <= resolution: a cheap exact pre-test before the divisions of CubeOf.
+    if (!(std::fabs(q.x - w.x) <= resolution && std::fabs(q.y - w.y) <= resolution &&
+          std::fabs(q.z - w.z) <= resolution)) {
+      continue;
+    }
     if (!(map::CubeOf(q, resolution) == key) || map::CubeCentreDist2(q, key, resolution) > wd) continue;
     const bool removed = std::any_of(deleted.begin(), deleted.end(), [&](const map::Box& b) { return map::InBox(b, q); });
     if (!removed) return true;

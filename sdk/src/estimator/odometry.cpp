@@ -555,7 +555,7 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   estimator::IteratedUpdateOptions update = update_;
   update.degeneracy_lever_arms = estimator::LeverArmMatrix(points, state_, config_.laser_point_cov);
   const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update, &state_, &covariance_);
-  if (config_.map_type != "ivox") nearby_ = matcher.Nearby();  // for InsertIntoMap's exact skip
+  if (config_.map_type != "ivox") nearby_ = matcher.TakeNearby();  // for InsertIntoMap's exact skip
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;
   result->converged = report.converged;

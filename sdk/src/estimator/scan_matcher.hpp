@@ -64,16 +64,17 @@ class ScanMatcher {
     bool has_plane = false;        ///< a valid plane was found
     Plane plane;                   ///< that plane
     bool stable = false;           ///< stability weighting: its neighbourhood is a stable plane
-    NearbyMapPoints nearby;        ///< the first neighbours of that search (for DropCoveredPoints)
   };
-  /// Per point (same order): the map points its last search found.
-  std::vector<NearbyMapPoints> Nearby() const;
+  /// Per point (same order): the map points its last search found (for DropCoveredPoints). Moves
+  /// them out: call once, after the last Match.
+  std::vector<NearbyMapPoints> TakeNearby() { return std::move(nearby_); }
 
  private:
   const std::vector<Eigen::Vector3d>& points_;
   const map::PointMap& map_;
   ScanMatcherOptions options_;
   std::vector<Association> associations_;
+  std::vector<NearbyMapPoints> nearby_;  // per point, beside its association (same index)
   std::unique_ptr<WorkerPool> own_pool_;  // when no pool was given
   WorkerPool* pool_;
   std::size_t searches_ = 0;

@@ -42,6 +42,12 @@ struct IkdNode {
   float BoxDist2To(const MapPoint& q) const;
   /// Whether box() contains q (exactly as InBox(box(), q)).
   bool BoxContains(const MapPoint& q) const;
+  /// Whether box() and b overlap, and whether box() lies inside b (closed boxes, as box()).
+  struct Relation {
+    bool intersects = false;  ///< some point in both
+    bool inside = false;      ///< box() within b
+  };
+  Relation RelationTo(const Box& b) const;
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -119,6 +125,24 @@ inline bool IkdNode::BoxContains(const MapPoint& q) const {
   return _mm_movemask_ps(ok) == 0xF;
 #else
   return InBox(box(), q);
+#endif
+}
+
+inline IkdNode::Relation IkdNode::RelationTo(const Box& b) const {
+#if defined(__SSE2__)
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(this));
+  const __m128 bmin = _mm_set_ps(0.0F, b.min.z, b.min.y, b.min.x);  // lane 3: 0 vs 0, true
+  const __m128 bmax = _mm_set_ps(0.0F, b.max.z, b.max.y, b.max.x);
+  const __m128 meets = _mm_and_ps(_mm_cmple_ps(f.lo, bmax), _mm_cmpge_ps(f.hi, bmin));
+  const __m128 within = _mm_and_ps(_mm_cmpge_ps(f.lo, bmin), _mm_cmple_ps(f.hi, bmax));
+  return {_mm_movemask_ps(meets) == 0xF, _mm_movemask_ps(within) == 0xF};
+#else
+  const Box a = box();
+  const bool meets = a.min.x <= b.max.x && a.max.x >= b.min.x && a.min.y <= b.max.y &&
+                     a.max.y >= b.min.y && a.min.z <= b.max.z && a.max.z >= b.min.z;
+  const bool within = a.min.x >= b.min.x && a.max.x <= b.max.x && a.min.y >= b.min.y &&
+                      a.max.y <= b.max.y && a.min.z >= b.min.z && a.max.z <= b.max.z;
+  return {meets, within};
 #endif
 }
 

@@ -21,11 +21,6 @@ void Expand(Box& b, const Box& o) {
   b.max = {std::max(b.max.x, o.max.x), std::max(b.max.y, o.max.y), std::max(b.max.z, o.max.z)};
 }
 
-bool Intersects(const Box& a, const Box& b) {
-  return a.min.x <= b.max.x && a.max.x >= b.min.x && a.min.y <= b.max.y && a.max.y >= b.min.y &&
-         a.min.z <= b.max.z && a.max.z >= b.min.z;
-}
-
 bool Inside(const Box& inner, const Box& outer) {
   return inner.min.x >= outer.min.x && inner.max.x <= outer.max.x &&
          inner.min.y >= outer.min.y && inner.max.y <= outer.max.y &&
@@ -383,9 +378,9 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   if (n == kNilNode) return;
   IkdNode& node = pool_[n];
   if (node.invalid == node.size) return;
-  const Box range = node.box();
-  if (!Intersects(range, r.box)) return;
-  if (!r.use_cube && !r.use_except && Inside(range, r.box)) {
+  const IkdNode::Relation rel = node.RelationTo(r.box);
+  if (!rel.intersects) return;
+  if (!r.use_cube && !r.use_except && rel.inside) {
     removed += node.size - node.invalid;  // the paper's O(1) sub-tree label
     MarkTreeDeleted(n);
     return;
@@ -686,9 +681,9 @@ void IkdTree::CollectValid(std::uint32_t n, std::vector<MapEntry>& out) const {
 void IkdTree::BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const {
   const IkdNode& node = pool_[n];
   if (node.invalid == node.size) return;
-  const Box range = node.box();
-  if (!Intersects(range, b)) return;
-  if (Inside(range, b)) {
+  const IkdNode::Relation rel = node.RelationTo(b);
+  if (!rel.intersects) return;
+  if (rel.inside) {
     CollectValid(n, out);
     return;
   }

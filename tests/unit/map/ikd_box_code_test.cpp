@@ -99,8 +99,8 @@ TEST(IkdBoxCode, EmptyAndInfiniteBoxesSurvive) {
   EXPECT_GE(huge.max.x, big);
 }
 
-// The node's (SSE2 when available) pruning distance equals the scalar BoxDist2 of its decoded box
-// bit for bit, for boxes of every size, empty ones and queries inside and outside.
+// The node's (SSE2 when available) pruning distance, containment and box relation equal the scalar
+// forms on its decoded box bit for bit, for boxes of every size, empty ones, queries inside and out.
 TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {
   Rng rng(11);
   for (int i = 0; i < 100000; ++i) {
@@ -117,6 +117,18 @@ TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {
     const float want = BoxDist2(node.box(), q);
     const float got = node.BoxDist2To(q);
     ASSERT_EQ(got, want) << "i " << i;
+    const Box nb = node.box();
+    ASSERT_EQ(node.BoxContains(q), InBox(nb, q)) << "i " << i;
+    const Box other = testing::RandomBox(rng, 200.0F, s * 4.0F);
+    const IkdNode::Relation rel = node.RelationTo(other);
+    const bool meets = nb.min.x <= other.max.x && nb.max.x >= other.min.x &&
+                       nb.min.y <= other.max.y && nb.max.y >= other.min.y &&
+                       nb.min.z <= other.max.z && nb.max.z >= other.min.z;
+    const bool within = nb.min.x >= other.min.x && nb.max.x <= other.max.x &&
+                        nb.min.y >= other.min.y && nb.max.y <= other.max.y &&
+                        nb.min.z >= other.min.z && nb.max.z <= other.max.z;
+    ASSERT_EQ(rel.intersects, meets) << "i " << i;
+    ASSERT_EQ(rel.inside, within) << "i " << i;
   }
 }
 

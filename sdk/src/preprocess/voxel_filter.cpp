@@ -91,11 +91,21 @@ void VoxelFilter::Downsample(const std::vector<Eigen::Vector3f>& points, float l
     const Eigen::Vector3f centre = (cell.array() + 0.5F) * leaf;
     Offer({VoxelKey(cx, cy, cz), (p - centre).squaredNorm(), i});
   }
-  // Ascending without a sort: flag the winners, then read the flags in point order.
-  winner_.assign(points.size(), 0);
-  for (std::uint32_t u : used_) winner_[slots_[u].index] = 1;
+  CollectAscending(points.size(), kept);
+}
+
+// The winners in ascending order: few voxels for many points (a Livox scan) are cheaper sorted;
+// many (a spinning LiDAR's) are flagged and read back in point order, without a sort.
+void VoxelFilter::CollectAscending(std::size_t point_count, std::vector<std::uint32_t>* kept) {
   kept->reserve(used_.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
+  if (used_.size() * 16 < point_count) {
+    for (std::uint32_t u : used_) kept->push_back(slots_[u].index);
+    std::sort(kept->begin(), kept->end());
+    return;
+  }
+  winner_.assign(point_count, 0);
+  for (std::uint32_t u : used_) winner_[slots_[u].index] = 1;
+  for (std::uint32_t i = 0; i < point_count; ++i) {
     if (winner_[i] != 0) kept->push_back(i);
   }
 }

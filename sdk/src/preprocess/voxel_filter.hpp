@@ -30,6 +30,7 @@ class VoxelFilter {
   Slot& Find(std::int64_t key);
   void Grow();
   void Clear();
+  void CollectAscending(std::size_t point_count, std::vector<std::uint32_t>* kept);
 
   std::vector<Slot> slots_;             // power-of-two size, at most half full
   std::vector<std::uint32_t> used_;     // slot numbers filled in this scan (to clear and collect)

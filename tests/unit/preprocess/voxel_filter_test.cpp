@@ -10,6 +10,7 @@
 #include <map>
 #include <random>
 #include <tuple>
+#include <utility>
 
 namespace sextant::preprocess {
 namespace {
@@ -72,13 +73,16 @@ TEST(VoxelFilter, ReusedAcrossScansOfChangingSizeMatchesTheDefinition) {
   std::mt19937_64 rng(42);
   VoxelFilter filter;
   std::vector<std::uint32_t> kept;
-  for (const std::size_t n : {20000U, 300U, 20000U, 0U, 5000U}) {
-    const std::vector<Eigen::Vector3f> points = RandomCloud(rng, n, 20.0F);
+  // (extent 2 m: 512 voxels for thousands of points, the sorted path; 20 m: mostly one point per
+  // voxel, the flagged path.)
+  for (const auto& [n, extent] : {std::pair<std::size_t, float>{20000U, 20.0F}, {300U, 20.0F}, {20000U, 2.0F},
+                                  {0U, 20.0F}, {5000U, 2.0F}, {5000U, 20.0F}}) {
+    const std::vector<Eigen::Vector3f> points = RandomCloud(rng, n, extent);
     filter.Downsample(points, 0.5F, &kept);
     const std::vector<std::uint32_t> expected = Reference(points, 0.5F);
     EXPECT_EQ(kept, expected) << n << " points";
-    if (n > 1000) {
-      EXPECT_LT(kept.size(), n);  // the voxels really merge points
+    if (n > 1000 && extent < 5.0F) {
+      EXPECT_LE(kept.size(), 512U);  // the voxels really merge points
     }
   }
 }

@@ -120,14 +120,46 @@ Status LivePipelineImpl::Open() {
   return OpenRecorder();
 }
 
-Status LivePipelineImpl::OpenSources() {
-  for (const LiveUdpSource& u : options_.udp) {
-    UdpReceiverOptions ro;
-    ro.bind_address = u.bind_address;
-    ro.port = u.port;
-    ro.receive_buffer_bytes = u.receive_buffer_bytes;
+// Datagrams are classified by destination port as in a capture (DetectStreamKind), so a LiDAR
+// socket on a recording record port would have its data read as IMU or metadata records, live
+// and in the recording of the run. Such a port is refused up front.
+Status CheckNotRecordPort(const LiveUdpSource& u, std::uint16_t port) {
+  const bool imu_port = port == kRecordingImuPort && !u.imu_records;
+  if (!imu_port && port != kRecordingMetadataPort) return Status::Ok();
+  return Status(StatusCode::kInvalidArgument,
+                "UDP " + u.bind_address + ":" + std::to_string(port) + ": port " + std::to_string(port) +
+                    " is the recording format's " + (imu_port ? "IMU" : "metadata") +
+                    " record port; everything sent to it is read as " + (imu_port ? "IMU" : "metadata") +
+                    " records (live and in a recording of the run). Receive sensor data on another "
+                    "port" + (imu_port ? ", or give this one as the IMU source \"udp:[ADDR:]PORT\" if it carries IMU records" : ""));
+}
+
+// Binds `u`. A requested port 0 takes the kernel's free port, drawn again (the refused socket
+// held meanwhile, so the next draw differs) in the rare case that it is a record port.
+Result<std::unique_ptr<UdpReceiver>> OpenUdpSource(const LiveUdpSource& u) {
+  if (u.port != 0) {
+    Status st = CheckNotRecordPort(u, u.port);
+    if (!st.ok()) return st;
+  }
+  UdpReceiverOptions ro;
+  ro.bind_address = u.bind_address;
+  ro.port = u.port;
+  ro.receive_buffer_bytes = u.receive_buffer_bytes;
+  std::vector<std::unique_ptr<UdpReceiver>> refused;
+  for (int draw = 0;; ++draw) {
     Result<std::unique_ptr<UdpReceiver>> r = UdpReceiver::Open(ro);
     if (!r) return r.status().WithContext("UDP " + u.bind_address + ":" + std::to_string(u.port));
+    Status st = CheckNotRecordPort(u, (*r)->local_port());
+    if (st.ok()) return r;
+    if (u.port != 0 || draw == 2) return st;
+    refused.push_back(std::move(*r));
+  }
+}
+
+Status LivePipelineImpl::OpenSources() {
+  for (const LiveUdpSource& u : options_.udp) {
+    Result<std::unique_ptr<UdpReceiver>> r = OpenUdpSource(u);
+    if (!r) return r.status();
     receivers_.push_back(std::move(*r));
   }
   if (!options_.interface.empty()) {

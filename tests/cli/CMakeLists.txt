@@ -23,3 +23,8 @@ sextant_cli_test(sim_bad_extrinsic EXIT 2 ARGS sim --extrinsic 1,2 -o x.pcap --g
 sextant_cli_test(sim_missing_output EXIT 2 ARGS sim --ground-truth x.tum STDERR "output")
 sextant_cli_test(sim_unwritable EXIT 1 ARGS sim --duration 0.2 -o /nonexistent/dir/x.pcap --ground-truth x.tum
                  STDERR "nonexistent")
+# `sextant run --live`: sensor data on a recording record port is refused at start (exit 1).
+sextant_cli_test(run_live_lidar_on_imu_record_port EXIT 1 ARGS run --live --udp 127.0.0.1:47800 --model VLP-16
+                 STDERR "127.0.0.1:47800: port 47800 is the recording format's IMU record port")
+sextant_cli_test(run_live_lidar_on_metadata_port EXIT 1 ARGS run --live --udp 127.0.0.1:47801 --model VLP-16
+                 STDERR "port 47801 is the recording format's metadata record port")

@@ -20,7 +20,8 @@ set -u
 case_name=$1 sextant=$2 work=$3
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 fail() { echo "FAIL: $*"; for f in live.err; do [[ -f $f ]] && { echo "--- $f"; cat $f; }; done; exit 1; }
-lidar_port=$(( 42000 + ($$ % 4000) * 2 ))
+# Below 47800/47801, the recording format's record ports (a LiDAR port there is refused).
+lidar_port=$(( 42000 + ($$ % 2800) * 2 ))
 imu_port=$(( lidar_port + 1 ))
 # Engine settings given to every run: a live run has no metadata, so the offline runs must not
 # take theirs either (--set overrides the recording's extrinsic and noise).

@@ -129,6 +129,43 @@ TEST(LivePipelineLoopback, PortInUseFailsAtStart) {
       << second.status().ToString();
 }
 
+// A LiDAR socket on a record port would have its data read as records (the CI failure of
+// 2026-12-13: a LiDAR port drawn at random was 47800 and every scan became an undecodable IMU
+// record). Refused at start, saying which port and why; an IMU-record port may be 47800.
+TEST(LivePipelineLoopback, SensorDataOnARecordPortIsRefused) {
+  for (const std::uint16_t port : {kRecordingImuPort, kRecordingMetadataPort}) {
+    for (const bool imu_records : {false, true}) {
+      if (port == kRecordingImuPort && imu_records) continue;  // allowed: binds, checked below
+      LivePipelineOptions o;
+      LiveUdpSource u;
+      u.bind_address = "127.0.0.1";
+      u.port = port;
+      u.imu_records = imu_records;
+      o.udp.push_back(u);
+      Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(o);
+      ASSERT_FALSE(p) << port;
+      EXPECT_EQ(p.status().code(), StatusCode::kInvalidArgument);
+      EXPECT_NE(p.status().message().find("127.0.0.1:" + std::to_string(port)), std::string::npos)
+          << p.status().ToString();
+      EXPECT_NE(p.status().message().find(port == kRecordingImuPort ? "IMU record port" : "metadata record port"),
+                std::string::npos)
+          << p.status().ToString();
+    }
+  }
+  LivePipelineOptions imu;
+  LiveUdpSource u;
+  u.bind_address = "127.0.0.1";
+  u.port = kRecordingImuPort;
+  u.imu_records = true;
+  imu.udp.push_back(u);
+  imu.logger = Logger::Silent();
+  Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(imu);
+  // The port may be taken by another process; anything but the record-port refusal is fine.
+  if (!p) {
+    EXPECT_EQ(p.status().message().find("record port"), std::string::npos) << p.status().ToString();
+  }
+}
+
 TEST(LivePipelineLoopback, NoSourceIsAnError) {
   LivePipelineOptions none;
   Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(none);

@@ -34,9 +34,8 @@ std::vector<map::MapPoint> ScanAround(double x, double range) {
   return points;
 }
 
-bool Inside(const map::MapPoint& p, const LocalMapCube& cube) {
-  return p.x >= cube.min().x() && p.x <= cube.max().x() && p.y >= cube.min().y() && p.y <= cube.max().y() &&
-         p.z >= cube.min().z() && p.z <= cube.max().z();
+bool Inside(const map::MapPoint& p, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  return p.x >= min.x() && p.x <= max.x() && p.y >= min.y() && p.y <= max.y() && p.z >= min.z() && p.z <= max.z();
 }
 
 // Largest value of `v` over [from, to).
@@ -48,9 +47,14 @@ struct DriveTrace {
   std::vector<double> valid;   // map points after each step
   std::vector<double> bytes;   // MemoryUsage after each step
   double inserted = 0.0;       // points the scans offered in total
+  int cube_moves = 0;          // box deletes the cube issued
+  Eigen::Vector3d cube_min = Eigen::Vector3d::Zero();  // the cube at the end of the drive
+  Eigen::Vector3d cube_max = Eigen::Vector3d::Zero();
+  std::vector<map::MapEntry> final_points;  // the map at the end of the drive
 };
 
-// The 4 km drive of the test below on `config`'s map: 200 steps of 20 m.
+// A 4 km straight drive on `config`'s map: 200 steps of 20 m, each applying the cube's box
+// deletes and then inserting the scan around the sensor, as the engine does.
 DriveTrace Drive(const map::MapConfig& config, double det_range) {
   auto made = map::MakePointMap(config);
   EXPECT_TRUE(made) << made.status().ToString();
@@ -60,7 +64,9 @@ DriveTrace Drive(const map::MapConfig& config, double det_range) {
   LocalMapCube cube(static_cast<double>(config.cube_side_length), det_range);
   for (int step = 0; step < 200; ++step) {
     const double x = 20.0 * step;
-    for (const map::Box& box : cube.Update(Eigen::Vector3d(x, 0.0, 0.0))) map.DeleteBox(box);
+    const std::vector<map::Box> deletes = cube.Update(Eigen::Vector3d(x, 0.0, 0.0));
+    trace.cube_moves += static_cast<int>(deletes.size());
+    for (const map::Box& box : deletes) map.DeleteBox(box);
     const std::vector<map::MapPoint> scan = ScanAround(x, det_range);
     map.InsertDownsampled(scan.data(), scan.size(), config.filter_size_map);
     map.Sync();  // a parallel rebuild lands before the sample: the trace does not depend on timing
@@ -68,6 +74,9 @@ DriveTrace Drive(const map::MapConfig& config, double det_range) {
     trace.valid.push_back(static_cast<double>(map.ValidSize()));
     trace.bytes.push_back(static_cast<double>(map.MemoryUsage()));
   }
+  trace.cube_min = cube.min();
+  trace.cube_max = cube.max();
+  map.Flatten(trace.final_points);
   return trace;
 }
 
@@ -111,45 +120,28 @@ TEST(LocalMapCube, KeepsTheMapInsideTheCubeAndItsSizeFlatOverALongDrive) {
   const double det_range = 40.0;  // every scan point is within this of the sensor
   map::MapConfig config;
   config.cube_side_length = static_cast<float>(side);
-  auto made = map::MakePointMap(config);
-  ASSERT_TRUE(made) << made.status().ToString();
-  map::PointMap& map = **made;
-  LocalMapCube cube(side, det_range);
-  std::vector<std::size_t> sizes;
-  int moves = 0;
-  for (int step = 0; step < 200; ++step) {  // 20 m per step: 4 km
-    const double x = 20.0 * step;
-    const std::vector<map::Box> deletes = cube.Update(Eigen::Vector3d(x, 0.0, 0.0));
-    moves += static_cast<int>(deletes.size());
-    for (const map::Box& box : deletes) map.DeleteBox(box);
-    const std::vector<map::MapPoint> scan = ScanAround(x, det_range);
-    map.InsertDownsampled(scan.data(), scan.size(), 0.5F);
-    sizes.push_back(map.ValidSize());
+  const DriveTrace trace = Drive(config, det_range);
+  ASSERT_EQ(trace.valid.size(), 200U);
+  EXPECT_GE(trace.cube_moves, 20);  // the cube followed the sensor
+  ASSERT_EQ(static_cast<double>(trace.final_points.size()), trace.valid.back());
+  for (const map::MapEntry& e : trace.final_points) {
+    ASSERT_TRUE(Inside(e.p, trace.cube_min, trace.cube_max)) << e.p.x << " " << e.p.y << " " << e.p.z;
   }
-  EXPECT_GE(moves, 20);  // the cube followed the sensor
-  std::vector<map::MapEntry> all;
-  map.Flatten(all);
-  ASSERT_EQ(all.size(), map.ValidSize());
-  for (const map::MapEntry& e : all) ASSERT_TRUE(Inside(e.p, cube)) << e.p.x << " " << e.p.y << " " << e.p.z;
   // Flat: the size is a sawtooth (it grows until the cube moves, then drops by the slab left
   // behind); its peaks and troughs in the last quarter of the drive match those of the second
   // quarter within ±10 %, and it never exceeds what one cube of this corridor holds.
-  const auto range = [&sizes](std::size_t from, std::size_t to) {
-    std::size_t lo = sizes[from];
-    std::size_t hi = sizes[from];
-    for (std::size_t i = from; i < to; ++i) {
-      lo = std::min(lo, sizes[i]);
-      hi = std::max(hi, sizes[i]);
-    }
-    return std::pair<double, double>(static_cast<double>(lo), static_cast<double>(hi));
+  const auto range = [&trace](std::size_t from, std::size_t to) {
+    const auto first = trace.valid.begin() + static_cast<std::ptrdiff_t>(from);
+    const auto last = trace.valid.begin() + static_cast<std::ptrdiff_t>(to);
+    return std::pair<double, double>(*std::min_element(first, last), *std::max_element(first, last));
   };
   const auto early = range(50, 100);
   const auto late = range(150, 200);
   EXPECT_NEAR(late.first, early.first, 0.1 * early.first);
   EXPECT_NEAR(late.second, early.second, 0.1 * early.second);
   const double per_metre = 15.0 / 0.5;  // 15 lines of points, one per 0.5 m cube along x
-  EXPECT_LE(static_cast<double>(sizes.back()), per_metre * side);
-  EXPECT_GT(static_cast<double>(sizes.back()), per_metre * 2.0 * det_range);  // more than one scan's worth
+  EXPECT_LE(trace.valid.back(), per_metre * side);
+  EXPECT_GT(trace.valid.back(), per_metre * 2.0 * det_range);  // more than one scan's worth
 }
 
 }  // namespace

@@ -586,6 +586,9 @@ typedef struct sextant_odometry_result {
   /** Wall-clock time the engine spent on this scan, ns (steady clock; diagnostics only, not
    *  deterministic). */
   int64_t processing_ns;
+  /** Bytes the map holds after the insert (its storage, counted by the map; the process RSS is
+   *  above it by the allocator's slack and the engine's buffers: docs/architecture.md). */
+  uint64_t map_bytes;
 } sextant_odometry_result;
 
 /** The size of the first published sextant_odometry_result (up to deskewed_count): callers built
@@ -612,6 +615,9 @@ typedef struct sextant_odometry_counters {
   uint64_t scans_degenerate;       /**< scans with at least one degenerate direction */
   uint64_t scans_segmentation_skipped;  /**< range_image_filter skipped: < 8 rings */
   uint64_t points_noise;           /**< points dropped by range_image_filter */
+  /** Registered points not offered to the map because their filter_size_map cube already holds a
+   *  point the map's downsampling keeps over them (the map is the same as if they were offered). */
+  uint64_t points_map_skipped;
 } sextant_odometry_counters;
 
 /** The size of the first published sextant_odometry_counters (up to scans_without_matches). */

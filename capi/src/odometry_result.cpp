@@ -48,6 +48,7 @@ static void CopyHealth(const ScanResult& r, sextant_odometry_result* c) {
   c->degenerate_position = r.degenerate_position;
   c->degenerate_rotation = r.degenerate_rotation;
   c->processing_ns = r.stage_times.total_ns;
+  c->map_bytes = r.map_bytes;
 }
 
 sextant_odometry_result ResultToC(const ScanResult& r) {
@@ -94,6 +95,7 @@ sextant_odometry_counters CountersToC(const OdometryCounters& c) {
   value.scans_degenerate = c.scans_degenerate;
   value.scans_segmentation_skipped = c.scans_segmentation_skipped;
   value.points_noise = c.points_noise;
+  value.points_map_skipped = c.points_map_skipped;
   return value;
 }
 

@@ -135,6 +135,8 @@ TEST(CApiOdometry, SameBitsAsTheCxxEngine) {
     EXPECT_EQ(c[i].converged, cxx[i].converged ? 1 : 0);
     EXPECT_EQ(c[i].first_scan, cxx[i].first_scan ? 1 : 0);
     EXPECT_EQ(c[i].map_points, cxx[i].map_points);
+    EXPECT_EQ(c[i].map_bytes, cxx[i].map_bytes) << i;
+    EXPECT_GT(c[i].map_bytes, 0u) << i;
     EXPECT_EQ(c[i].information_eigenvalues[0], cxx[i].information_eigenvalues[0]);
     EXPECT_EQ(deskewed[i], cxx[i].deskewed.size());
   }
@@ -255,6 +257,8 @@ TEST(CApiOdometry, HealthFieldsAreTheEngines) {
   EXPECT_EQ(counters.scans_degenerate, k.scans_degenerate);
   EXPECT_EQ(counters.scans_segmentation_skipped, k.scans_segmentation_skipped);
   EXPECT_EQ(counters.points_noise, k.points_noise);
+  EXPECT_EQ(counters.points_map_skipped, k.points_map_skipped);
+  EXPECT_GT(counters.points_map_skipped, 0u) << "the test would not see a wrong field";
 }
 
 // A caller built against the first release passes its smaller struct: accepted, filled up to its

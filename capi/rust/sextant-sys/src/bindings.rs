@@ -1921,12 +1921,13 @@ pub struct sextant_odometry_result {
     pub degenerate_position: u32,
     pub degenerate_rotation: u32,
     pub processing_ns: i64,
+    pub map_bytes: u64,
 }
 #[test]
 fn bindgen_test_layout_sextant_odometry_result() {
     assert_eq!(
         ::std::mem::size_of::<sextant_odometry_result>(),
-        5200usize,
+        5208usize,
         concat!("Size of: ", stringify!(sextant_odometry_result))
     );
     assert_eq!(
@@ -2563,6 +2564,23 @@ fn bindgen_test_layout_sextant_odometry_result() {
         );
     }
     test_field_processing_ns();
+    fn test_field_map_bytes() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_result>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).map_bytes) as usize - ptr as usize
+            },
+            5200usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_result),
+                "::",
+                stringify!(map_bytes)
+            )
+        );
+    }
+    test_field_map_bytes();
 }
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
@@ -2584,12 +2602,13 @@ pub struct sextant_odometry_counters {
     pub scans_degenerate: u64,
     pub scans_segmentation_skipped: u64,
     pub points_noise: u64,
+    pub points_map_skipped: u64,
 }
 #[test]
 fn bindgen_test_layout_sextant_odometry_counters() {
     assert_eq!(
         ::std::mem::size_of::<sextant_odometry_counters>(),
-        136usize,
+        144usize,
         concat!("Size of: ", stringify!(sextant_odometry_counters))
     );
     assert_eq!(
@@ -2886,6 +2905,23 @@ fn bindgen_test_layout_sextant_odometry_counters() {
         );
     }
     test_field_points_noise();
+    fn test_field_points_map_skipped() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<sextant_odometry_counters>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).points_map_skipped) as usize - ptr as usize
+            },
+            136usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(sextant_odometry_counters),
+                "::",
+                stringify!(points_map_skipped)
+            )
+        );
+    }
+    test_field_points_map_skipped();
 }
 extern "C" {
     pub fn sextant_odometry_create(

@@ -545,6 +545,7 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   const StateMatrix prior_covariance = covariance_;
   estimator::ScanMatcherOptions matching = matcher_;
   if (GroundWeighted()) matching.point_weights = &point_weights_;
+  matching.keep_nearby = map_->KeepsNearestToCubeCentre();  // only such maps take the exact skip
   estimator::ScanMatcher matcher(points, *map_, matching, &pool_);
   int stable = 0;  // stability weighting: stable rows at the last iterate
   const estimator::MeasurementModel model = [&](const NavState& iterate) {
@@ -555,7 +556,7 @@ void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, 
   estimator::IteratedUpdateOptions update = update_;
   update.degeneracy_lever_arms = estimator::LeverArmMatrix(points, state_, config_.laser_point_cov);
   const estimator::IteratedUpdateReport report = estimator::IteratedUpdate(model, update, &state_, &covariance_);
-  if (config_.map_type != "ivox") nearby_ = matcher.TakeNearby();  // for InsertIntoMap's exact skip
+  if (matching.keep_nearby) nearby_ = matcher.TakeNearby();  // for InsertIntoMap's exact skip
   result->matches = static_cast<std::uint32_t>(report.measurements);
   result->iterations = report.iterations;
   result->converged = report.converged;

@@ -15,7 +15,7 @@ struct Scratch {
 
 // Searches the neighbours of `world` and fits their plane into `a`.
 void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& map, const ScanMatcherOptions& options,
-               Scratch& scratch, ScanMatcher::Association& a, NearbyMapPoints& nearby) {
+               Scratch& scratch, ScanMatcher::Association& a, NearbyMapPoints* nearby) {
   ++scratch.searches;
   a.searched = true;
   a.searched_at = world;
@@ -27,8 +27,10 @@ void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& 
   const std::size_t window =
       options.stability.enabled ? std::max(k, StabilityWindow(range, options.stability)) : k;
   map.Knn(query, window, options.max_neighbor_distance, scratch.neighbours);
-  nearby.count = std::min(scratch.neighbours.size(), NearbyMapPoints::kCapacity);
-  for (std::size_t i = 0; i < nearby.count; ++i) nearby.points[i] = scratch.neighbours[i].p;
+  if (nearby != nullptr) {
+    nearby->count = std::min(scratch.neighbours.size(), NearbyMapPoints::kCapacity);
+    for (std::size_t i = 0; i < nearby->count; ++i) nearby->points[i] = scratch.neighbours[i].p;
+  }
   if (scratch.neighbours.size() < k) return;
   scratch.positions.clear();
   for (std::size_t i = 0; i < k; ++i) {
@@ -49,7 +51,7 @@ void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& 
 
 std::optional<PlaneResidual> MatchPoint(const Eigen::Vector3d& point, const map::PointMap& map,
                                         const NavState& iterate, const ScanMatcherOptions& options,
-                                        Scratch& scratch, ScanMatcher::Association& a, NearbyMapPoints& nearby) {
+                                        Scratch& scratch, ScanMatcher::Association& a, NearbyMapPoints* nearby) {
   const Eigen::Vector3d world = PointInWorld(iterate, point);
   const double reuse2 = options.reassociate_distance * options.reassociate_distance;
   if (!a.searched || (world - a.searched_at).squaredNorm() > reuse2) Associate(world, point.norm(), map, options, scratch, a, nearby);
@@ -86,8 +88,8 @@ void ApplyPointWeights(const std::vector<std::optional<PlaneResidual>>& results,
 
 ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
                          const ScanMatcherOptions& options, WorkerPool* pool)
-    : points_(points), map_(map), options_(options), associations_(points.size()), nearby_(points.size()),
-      pool_(pool) {
+    : points_(points), map_(map), options_(options), associations_(points.size()),
+      nearby_(options.keep_nearby ? points.size() : 0), pool_(pool) {
   if (pool_ == nullptr) {
     own_pool_ = std::make_unique<WorkerPool>(static_cast<std::size_t>(std::max(1, options.threads)));
     pool_ = own_pool_.get();
@@ -103,7 +105,8 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
   auto run = [&](std::size_t t) {
     const std::size_t end = std::min(points_.size(), (t + 1) * chunk);
     for (std::size_t i = t * chunk; i < end; ++i) {
-      results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i], nearby_[i]);
+      NearbyMapPoints* nearby = nearby_.empty() ? nullptr : &nearby_[i];
+      results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i], nearby);
     }
   };
   pool_->Run(threads, run);  // the calling thread takes the first chunk

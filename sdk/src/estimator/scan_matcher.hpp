@@ -37,6 +37,9 @@ struct ScanMatcherOptions {
   /// Per point of the scan (same order): R_j is divided by it (ground_weight); null: all 1.
   /// Must outlive the matcher.
   const std::vector<double>* point_weights = nullptr;
+  /// Keep each point's nearby map points from its last search for TakeNearby (the engine's exact
+  /// insert skip, on maps that KeepsNearestToCubeCentre); false: not copied, TakeNearby is empty.
+  bool keep_nearby = false;
 };
 
 /// Matching of one scan over the iterations of its update. A point's nearest neighbours and plane
@@ -65,8 +68,8 @@ class ScanMatcher {
     Plane plane;                   ///< that plane
     bool stable = false;           ///< stability weighting: its neighbourhood is a stable plane
   };
-  /// Per point (same order): the map points its last search found (for DropCoveredPoints). Moves
-  /// them out: call once, after the last Match.
+  /// Per point (same order): the map points its last search found (for DropCoveredPoints); empty
+  /// unless options.keep_nearby. Moves them out: call once, after the last Match.
   std::vector<NearbyMapPoints> TakeNearby() { return std::move(nearby_); }
 
  private:

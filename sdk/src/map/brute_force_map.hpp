@@ -25,6 +25,7 @@ class BruteForceMap final : public PointMap {
   bool Bounds(Box& out) const override;
   std::size_t MemoryUsage() const override;
   MapCounters Counters() const override { return counters_; }
+  bool KeepsNearestToCubeCentre() const override { return true; }
 
  private:
   void InsertOneDownsampled(const MapPoint& p, PointId id, float resolution);

@@ -39,6 +39,7 @@ class IkdTree final : public PointMap {
   std::size_t MemoryUsage() const override;
   MapCounters Counters() const override { return counters_; }
   void Sync() override;
+  bool KeepsNearestToCubeCentre() const override { return true; }
 
   /// Height of the tree (tests: the balance criteria keep it logarithmic).
   std::size_t Height() const;

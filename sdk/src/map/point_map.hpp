@@ -102,6 +102,12 @@ class PointMap {
   virtual MapCounters Counters() const = 0;
   /// Waits for background work (if any) and applies it. Never changes query results.
   virtual void Sync() {}
+  /// True when InsertDownsampled decides each point by the points of its cube alone (the nearest to
+  /// the centre stays, ties to the older) and a point it drops changes no other state: a caller may
+  /// then leave out points whose cube already holds a point at least as near the centre
+  /// (estimator::DropCoveredPoints) and get the same map. False unless an implementation says so
+  /// (the iVox ranks its voxels by last use, which a dropped insert touches).
+  virtual bool KeepsNearestToCubeCentre() const { return false; }
 };
 
 }  // namespace sextant::map

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "estimator/map_insert.hpp"
+#include "estimator/scan_matcher.hpp"
 #include "map/map_config.hpp"
 #include "map/map_geometry.hpp"
 
@@ -71,6 +72,7 @@ void CheckSameMap(map::MapType type) {
   auto skipped = MakeMap(type);
   ASSERT_NE(plain, nullptr);
   ASSERT_NE(skipped, nullptr);
+  ASSERT_TRUE(plain->KeepsNearestToCubeCentre());  // the engine takes the skip only then
   std::mt19937_64 rng(12345);
   std::size_t dropped = 0;
   std::vector<map::Neighbor> found;
@@ -107,6 +109,44 @@ void CheckSameMap(map::MapType type) {
 
 TEST(MapSkip, IkdTreeEndsUpTheSame) { CheckSameMap(map::MapType::kIkdTree); }
 TEST(MapSkip, BruteForceMapEndsUpTheSame) { CheckSameMap(map::MapType::kBruteForce); }
+
+TEST(MapSkip, TheIVoxDoesNotTakeTheSkip) {
+  // Its voxels are ranked by last use: a dropped insert would change which voxel is evicted.
+  auto ivox = MakeMap(map::MapType::kIVox);
+  ASSERT_NE(ivox, nullptr);
+  EXPECT_FALSE(ivox->KeepsNearestToCubeCentre());
+}
+
+// The matcher copies the nearby map points only when asked (the iVox's matcher does not).
+TEST(MapSkip, MatcherKeepsNearbyPointsOnlyWhenAsked) {
+  auto map = MakeMap(map::MapType::kIkdTree);
+  ASSERT_NE(map, nullptr);
+  std::mt19937_64 rng(7);
+  const std::vector<map::MapPoint> stored = RandomScan(rng, 2000);
+  map->Insert(stored.data(), stored.size());
+  std::vector<Eigen::Vector3d> points;
+  for (const map::MapPoint& p : RandomScan(rng, 50)) points.emplace_back(p.x, p.y, p.z);
+  for (const bool keep : {false, true}) {
+    ScanMatcherOptions options;
+    options.keep_nearby = keep;
+    ScanMatcher matcher(points, *map, options);
+    matcher.Match(NavState());
+    const std::vector<NearbyMapPoints> nearby = matcher.TakeNearby();
+    if (!keep) {
+      EXPECT_TRUE(nearby.empty());
+      continue;
+    }
+    ASSERT_EQ(nearby.size(), points.size());
+    std::vector<map::Neighbor> found;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const map::MapPoint q{static_cast<float>(points[i].x()), static_cast<float>(points[i].y()),
+                            static_cast<float>(points[i].z())};
+      map->Knn(q, NearbyMapPoints::kCapacity, options.max_neighbor_distance, found);
+      ASSERT_EQ(nearby[i].count, found.size()) << i;
+      for (std::size_t k = 0; k < found.size(); ++k) EXPECT_EQ(nearby[i].points[k].x, found[k].p.x) << i;
+    }
+  }
+}
 
 }  // namespace
 }  // namespace sextant::estimator

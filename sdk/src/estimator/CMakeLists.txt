@@ -10,6 +10,7 @@ target_sources(sextant_sdk PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/deskew.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scan_matcher.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/worker_pool.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/background_job.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/local_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/map_insert.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/registration.cpp

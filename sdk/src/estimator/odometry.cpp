@@ -8,7 +8,9 @@
 #include <cmath>
 #include <deque>
 
+#include "estimator/background_job.hpp"
 #include "estimator/degeneracy.hpp"
+#include "estimator/engine_options.hpp"
 #include "estimator/deskew.hpp"
 #include "estimator/imu_propagation.hpp"
 #include "estimator/iterated_update.hpp"
@@ -81,8 +83,9 @@ constexpr double kReassociateDistance = 0.1;
 
 class OdometryImpl final : public Odometry {
  public:
-  OdometryImpl(const OdometryConfig& config, Logger logger, std::unique_ptr<map::PointMap> map)
-      : config_(config), logger_(std::move(logger)), map_(std::move(map)),
+  OdometryImpl(const OdometryConfig& config, const estimator::EngineOptions& options, Logger logger,
+               std::unique_ptr<map::PointMap> map)
+      : config_(config), options_(options), logger_(std::move(logger)), map_(std::move(map)),
         cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)),
         decimator_(static_cast<std::uint32_t>(config.point_filter_num)),
         pool_(static_cast<std::size_t>(config.threads)) {
@@ -114,7 +117,13 @@ class OdometryImpl final : public Odometry {
   bool initialized() const override { return initialized_ || config_.lidar_only; }
   std::string initialization_status() const override { return initializer_.last_rejection(); }
   Pose imu_rate_pose() const override;
-  OdometryCounters counters() const override { return counters_; }
+  ~OdometryImpl() override {
+    try {
+      insert_job_.Wait();  // before the map and cube it writes go
+    } catch (...) {
+    }
+  }
+  OdometryCounters counters() const override;
   void MapPoints(std::vector<float>* xyz) const override;
 
  private:
@@ -137,11 +146,15 @@ class OdometryImpl final : public Odometry {
                  std::vector<std::uint8_t>* ground);
   bool GroundWeighted() const { return config_.ground_weight != 1.0; }
   void Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result, std::vector<std::uint32_t>* kept);
-  void InsertIntoMap(const std::vector<Eigen::Vector3d>& points);
+  std::uint64_t InsertIntoMap(const std::vector<Eigen::Vector3d>& points, const NavState& state,
+                              const std::vector<estimator::NearbyMapPoints>& nearby);
+  void StartMapInsert(std::vector<Eigen::Vector3d> points);
+  void FinishMapInsert() const;
   void ResetImuRatePose();
   Status CheckScanClock(const Scan& scan);
 
   OdometryConfig config_;
+  estimator::EngineOptions options_;
   Logger logger_;
   std::unique_ptr<map::PointMap> map_;
   estimator::LocalMapCube cube_;
@@ -155,6 +168,10 @@ class OdometryImpl final : public Odometry {
   preprocess::RingDecimator decimator_;
   preprocess::RangeImageConfig segmentation_;
   estimator::WorkerPool pool_;  // the matcher's threads, started once
+  // async_map_insert: the insert running in the background, and the skip count it reports.
+  mutable estimator::BackgroundJob insert_job_;
+  std::uint64_t async_skipped_ = 0;                // written by the job, read after its Wait
+  mutable std::uint64_t async_skipped_total_ = 0;  // folded in by FinishMapInsert
 
   bool initialized_ = false;
   double accel_scale_ = 1.0;
@@ -219,7 +236,22 @@ std::int64_t ElapsedNs(std::chrono::steady_clock::time_point from, std::chrono::
   return static_cast<std::int64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(to - from).count());
 }
 
+OdometryCounters OdometryImpl::counters() const {
+  FinishMapInsert();
+  OdometryCounters c = counters_;
+  c.points_map_skipped += async_skipped_total_;
+  return c;
+}
+
+// async_map_insert: waits for the background insert (if any). Every map access starts with it.
+void OdometryImpl::FinishMapInsert() const {
+  if (!insert_job_.pending()) return;
+  insert_job_.Wait();
+  async_skipped_total_ += async_skipped_;
+}
+
 void OdometryImpl::MapPoints(std::vector<float>* xyz) const {
+  FinishMapInsert();
   std::vector<map::MapEntry> entries;
   map_->Flatten(entries);  // sorted by insertion id
   xyz->clear();
@@ -489,21 +521,35 @@ void OdometryImpl::Downsample(const std::vector<Eigen::Vector3f>& deskewed, Scan
   *kept = adaptive_voxel_.Filter(deskewed);
 }
 
-void OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points) {
+// Box deletes and the insert of `points` (LiDAR frame) registered at `state`; returns how many
+// the exact skip left out. Touches only map_ and cube_ (the background insert runs this).
+std::uint64_t OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& points, const NavState& state,
+                                          const std::vector<estimator::NearbyMapPoints>& nearby) {
   std::vector<map::MapPoint> world;
   world.reserve(points.size());
   for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d w = estimator::PointInWorld(state_, p);
+    const Eigen::Vector3d w = estimator::PointInWorld(state, p);
     world.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
   }
-  const std::vector<map::Box> deleted = cube_.Update(state_.position);
+  const std::vector<map::Box> deleted = cube_.Update(state.position);
   for (const map::Box& box : deleted) map_->DeleteBox(box);
   const auto cube = static_cast<float>(config_.filter_size_map);
   // Points whose cube the map would keep anyway cost it a cube search each: drop them here.
-  counters_.points_map_skipped += estimator::DropCoveredPoints(&world, nearby_, cube, deleted);
+  const std::size_t skipped = estimator::DropCoveredPoints(&world, nearby, cube, deleted);
   const estimator::MapInsertOptions rule{cube, static_cast<float>(config_.map_insert_spacing * config_.filter_size_map)};
   if (rule.min_spacing > 0.0F) world = estimator::SelectInsertPoints(world, *map_, rule, nullptr);
   map_->InsertDownsampled(world.data(), world.size(), cube);
+  return skipped;
+}
+
+// async_map_insert: the same insert on the background thread, with its own copies of what the
+// engine changes meanwhile (the state; the points and nearby map points are moved in).
+void OdometryImpl::StartMapInsert(std::vector<Eigen::Vector3d> points) {
+  FinishMapInsert();
+  insert_job_.Start([this, points = std::move(points), state = state_, nearby = std::move(nearby_)] {
+    async_skipped_ = InsertIntoMap(points, state, nearby);
+  });
+  nearby_.clear();  // moved from: valid, emptied for the next scan
 }
 
 std::vector<ImuKnot> OdometryImpl::PredictConstantVelocity(TimeNs t_end) {
@@ -536,6 +582,7 @@ std::vector<ImuKnot> OdometryImpl::PredictConstantVelocity(TimeNs t_end) {
 }
 
 void OdometryImpl::UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, ScanResult* result) {
+  FinishMapInsert();  // the previous scan's background insert, if any
   nearby_.clear();
   if (map_->ValidSize() == 0) {
     result->first_scan = true;
@@ -642,6 +689,7 @@ NavState OdometryImpl::CarryGoodState(TimeNs t_end) const {
 // moving); with an IMU and no good scan: a new static initialization; without an IMU: the last
 // good pose at rest.
 void OdometryImpl::Restart(TimeNs t_end) {
+  FinishMapInsert();  // before the map and cube are replaced
   ++counters_.reinitializations;
   consecutive_divergences_ = 0;
   consecutive_rejections_ = 0;
@@ -696,7 +744,13 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
   if (const std::string reason = DivergenceReason(result); !reason.empty()) {
     Recover(t_end, reason, &result);
   } else {
-    if (!result.rejected) InsertIntoMap(points);
+    if (options_.async_map_insert) {
+      result.map_points = map_->ValidSize();  // before the insert: the map this scan was matched against
+      result.map_bytes = map_->MemoryUsage();
+      if (!result.rejected) StartMapInsert(std::move(points));
+    } else if (!result.rejected) {
+      counters_.points_map_skipped += InsertIntoMap(points, state_, nearby_);
+    }
     consecutive_divergences_ = 0;
     have_good_ = true;
     good_state_ = state_;
@@ -705,8 +759,10 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
     good_omega_ = cv_omega_;
   }
   const Clock::time_point t4 = Clock::now();
-  result.map_points = map_->ValidSize();
-  result.map_bytes = map_->MemoryUsage();
+  if (!insert_job_.pending()) {  // not read while the background insert runs (set above then)
+    result.map_points = map_->ValidSize();
+    result.map_bytes = map_->MemoryUsage();
+  }
   result.state = estimator::ToPublicState(state_, covariance_, t_end);
   for (std::size_t i = 0; i < points_f.size(); ++i) {
     Point p = scan.points[source[i]];
@@ -724,6 +780,11 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
 }  // namespace
 
 Result<std::unique_ptr<Odometry>> Odometry::Create(const OdometryConfig& config, Logger logger) {
+  return estimator::CreateOdometry(config, estimator::EngineOptions(), std::move(logger));
+}
+
+Result<std::unique_ptr<Odometry>> estimator::CreateOdometry(const OdometryConfig& config, const EngineOptions& options,
+                                                            Logger logger) {
   if (Status s = ValidateOdometryConfig(config); !s.ok()) return s;
   const Eigen::Matrix3d r = ExtrinsicRotation(config);
   if (!(r.transpose() * r).isIdentity(1e-6) || r.determinant() < 0.0) {
@@ -731,7 +792,7 @@ Result<std::unique_ptr<Odometry>> Odometry::Create(const OdometryConfig& config,
   }
   Result<std::unique_ptr<map::PointMap>> map = map::MakePointMap(MakeMapConfig(config));
   if (!map) return map.status();
-  return std::unique_ptr<Odometry>(new OdometryImpl(config, std::move(logger), std::move(*map)));
+  return std::unique_ptr<Odometry>(new OdometryImpl(config, options, std::move(logger), std::move(*map)));
 }
 
 }  // namespace sextant

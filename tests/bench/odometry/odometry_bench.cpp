@@ -16,6 +16,7 @@
 #include <algorithm>
 
 #include "engine_pass.hpp"
+#include "estimator/engine_options.hpp"
 
 namespace sextant {
 namespace {
@@ -33,7 +34,11 @@ void SetCounters(benchmark::State& state, const bench::PassFigures& f) {
   state.counters["matches"] = matches / n;
 }
 
-void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec) {
+// async: estimator::EngineOptions::async_map_insert (scan k's insert overlaps the return of its
+// pose and scan k+1's propagate and preprocess; same poses). Its wall per scan is still from scan
+// in to pose out (ScanResult::stage_times.total_ns): the insert is out of that path, and any wait
+// for it is in the next scan's update. CPU per scan still holds all of the insert's CPU time.
+void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool async = false) {
   const bench::SimSequence& seq = bench::LoadSimSequence("sextant_odometry_bench", spec);
   if (!seq.error.empty()) {
     state.SkipWithError(seq.error.c_str());
@@ -41,7 +46,15 @@ void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec) {
   }
   OdometryConfig config = seq.config;
   config.threads = 2;  // as the gate asks
-  const bench::PassFigures last = bench::TimeEnginePasses(state, seq.events, config);
+  bench::EngineFactory create;
+  if (async) {
+    create = [](const OdometryConfig& c) {
+      estimator::EngineOptions options;
+      options.async_map_insert = true;
+      return estimator::CreateOdometry(c, options);
+    };
+  }
+  const bench::PassFigures last = bench::TimeEnginePasses(state, seq.events, config, create);
   if (last.results.empty()) return;  // skipped with the reason
   SetCounters(state, last);
 }
@@ -51,6 +64,13 @@ BENCHMARK_CAPTURE(BM_Odometry, vlp16_office_handheld, bench::SimSequenceSpec{"vl
 BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0})
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+// The same sequences with the overlapped map insert (not the default engine: see engine_options.hpp).
+BENCHMARK_CAPTURE(BM_Odometry, vlp16_office_handheld_async_insert, bench::SimSequenceSpec{"vlp16_office_handheld", "office", "vlp16", "handheld", 15.0, 0.0}, true)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_async_insert, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, true)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_async_insert, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, true)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 
 }  // namespace

@@ -78,9 +78,10 @@ const SimSequence& LoadSimSequence(const std::string& prefix, const SimSequenceS
   return it->second;
 }
 
-PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, const OdometryConfig& config) {
+PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, const OdometryConfig& config,
+                          const EngineFactory& create) {
   PassFigures f;
-  auto odometry = Odometry::Create(config);
+  auto odometry = create ? create(config) : Odometry::Create(config);
   if (!odometry) return f;
   double pending = 0.0;
   ScanResult r;
@@ -105,10 +106,10 @@ PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, cons
 }
 
 PassFigures TimeEnginePasses(benchmark::State& state, const std::vector<drivers::CaptureEvent>& events,
-                             const OdometryConfig& config) {
+                             const OdometryConfig& config, const EngineFactory& create) {
   PassFigures last;
   for (auto _ : state) {
-    last = RunEnginePass(events, config);
+    last = RunEnginePass(events, config, create);
     benchmark::DoNotOptimize(last.results.data());
   }
   if (last.results.empty()) state.SkipWithError("the engine produced no scan result");

@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,14 +45,18 @@ struct PassFigures {
   std::vector<ScanResult> results;  ///< without their deskewed points
 };
 
-/// Odometry::Create(config) and every event fed; the CPU time of each call goes to the results it
+/// Makes the engine of a pass (Odometry::Create by default).
+using EngineFactory = std::function<Result<std::unique_ptr<Odometry>>(const OdometryConfig&)>;
+
+/// create(config) and every event fed; the CPU time of each call goes to the results it
 /// produced (evenly when one call produced several), as `sextant run` does with wall time.
-PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, const OdometryConfig& config);
+PassFigures RunEnginePass(const std::vector<drivers::CaptureEvent>& events, const OdometryConfig& config,
+                          const EngineFactory& create = {});
 
 /// Runs one engine pass per benchmark iteration and returns the last; when it produced no scan
 /// result the benchmark is skipped with an error and the returned figures are empty.
 PassFigures TimeEnginePasses(benchmark::State& state, const std::vector<drivers::CaptureEvent>& events,
-                             const OdometryConfig& config);
+                             const OdometryConfig& config, const EngineFactory& create = {});
 
 /// The q-quantile (nearest rank) of `v`; 0 when empty.
 double Quantile(std::vector<double> v, double q);

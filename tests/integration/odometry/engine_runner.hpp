@@ -39,12 +39,9 @@ inline bool Finite(const ScanResult& r) {
   return ok;
 }
 
-inline RunOutput RunEngine(const OdometryConfig& config, const std::vector<ImuSample>& imu, const std::vector<Scan>& scans) {
-  auto odometry = Odometry::Create(config, Logger::Silent());
-  EXPECT_TRUE(odometry) << odometry.status().ToString();
+/// Feeds `imu` and `scans` in time order to `engine`, popping results as they come.
+inline RunOutput RunEngineOn(Odometry& engine, const std::vector<ImuSample>& imu, const std::vector<Scan>& scans) {
   RunOutput out;
-  if (!odometry) return out;
-  Odometry& engine = **odometry;
   std::size_t s = 0;
   auto drain = [&] {
     ScanResult r;
@@ -66,6 +63,13 @@ inline RunOutput RunEngine(const OdometryConfig& config, const std::vector<ImuSa
   drain();
   out.counters = engine.counters();
   return out;
+}
+
+inline RunOutput RunEngine(const OdometryConfig& config, const std::vector<ImuSample>& imu, const std::vector<Scan>& scans) {
+  auto odometry = Odometry::Create(config, Logger::Silent());
+  EXPECT_TRUE(odometry) << odometry.status().ToString();
+  if (!odometry) return RunOutput();
+  return RunEngineOn(**odometry, imu, scans);
 }
 
 /// The room sequence of these tests: 8 s, still for the first 1.5 s, 200 Hz IMU, 10 Hz scans.

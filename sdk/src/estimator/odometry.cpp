@@ -442,6 +442,10 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   std::vector<std::uint8_t>& decimated = decimated_;
   decimated.assign(segment ? scan.points.size() : 0, 0);
   decimator_.StartScan();
+  // Written in place and cut to the kept count after the loop (no push_back bookkeeping per point).
+  kept.points.resize(scan.points.size());
+  kept_index.resize(scan.points.size());
+  std::size_t kept_count = 0;
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
     const Point& p = scan.points[i];
     // Blind points count in their ring's stride, so the kept ones stay evenly spaced in angle.
@@ -456,9 +460,12 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
     }
     if (skip && !segment) continue;
     if (segment) decimated[i] = skip ? 1 : 0;
-    kept.points.push_back(p);
-    kept_index.push_back(i);
+    kept.points[kept_count] = p;
+    kept_index[kept_count] = i;
+    ++kept_count;
   }
+  kept.points.resize(kept_count);
+  kept_index.resize(kept_count);
   std::vector<std::uint8_t> ground;  // ground_weight: 1 per ground point of `kept`
   if (segment) {
     DropNoise(&kept, &kept_index, result, &ground);

@@ -14,18 +14,25 @@ class RingDecimator {
  public:
   /// `every` >= 1: keep the 1st, (every+1)-th, ... point of each ring (1 = keep all).
   explicit RingDecimator(std::uint32_t every) : every_(every == 0 ? 1 : every) {}
-  /// Starts a new scan: every ring's count back to zero (the buffer is kept).
-  void StartScan() { counts_.assign(counts_.size(), 0U); }
+  /// Starts a new scan: every ring's next point is kept again (the buffer is kept).
+  void StartScan() { to_skip_.assign(to_skip_.size(), 0U); }
   /// Counts the next point of `ring` and says whether it is kept.
   bool Keep(std::uint16_t ring) {
     if (every_ == 1) return true;
-    if (ring >= counts_.size()) counts_.resize(static_cast<std::size_t>(ring) + 1, 0U);
-    return counts_[ring]++ % every_ == 0;
+    if (ring >= to_skip_.size()) to_skip_.resize(static_cast<std::size_t>(ring) + 1, 0U);
+    // A countdown instead of `count++ % every == 0`: the same points, without a division each.
+    std::uint32_t& left = to_skip_[ring];
+    if (left == 0) {
+      left = every_ - 1;
+      return true;
+    }
+    --left;
+    return false;
   }
 
  private:
   std::uint32_t every_;
-  std::vector<std::uint32_t> counts_;  // points seen per ring in this scan
+  std::vector<std::uint32_t> to_skip_;  // per ring: points still to skip before the next kept one
 };
 
 }  // namespace sextant::preprocess

@@ -22,12 +22,17 @@ std::int64_t FloorToInt(float v) {
   return static_cast<float>(i) > v ? i - 1 : i;
 }
 
-// splitmix64's finalizer: every key bit reaches the low bits the table indexes with.
-std::size_t Hash(std::int64_t key) {
-  std::uint64_t h = static_cast<std::uint64_t>(key);
-  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  h = (h ^ (h >> 27)) * 0x94D049BB133111EBULL;
-  return static_cast<std::size_t>(h ^ (h >> 31));
+// Fibonacci hashing: the top `bits` bits of key·2⁶⁴/φ, to which every key bit contributes (a
+// multiply and a shift instead of splitmix64's five steps; the kept points do not depend on it).
+std::size_t SlotOf(std::int64_t key, unsigned bits) {
+  const std::uint64_t h = static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ULL;
+  return static_cast<std::size_t>(h >> (64U - bits));
+}
+
+unsigned Log2(std::size_t power_of_two) {
+  unsigned bits = 0;
+  while ((std::size_t{1} << bits) < power_of_two) ++bits;
+  return bits;
 }
 
 }  // namespace
@@ -46,7 +51,7 @@ void VoxelFilter::Offer(const Slot& s) {
 
 VoxelFilter::Slot& VoxelFilter::Find(std::int64_t key) {
   const std::size_t mask = slots_.size() - 1;
-  std::size_t slot = Hash(key) & mask;
+  std::size_t slot = SlotOf(key, slot_bits_);
   while (slots_[slot].index != kEmptySlot && slots_[slot].key != key) slot = (slot + 1) & mask;
   return slots_[slot];
 }
@@ -56,6 +61,7 @@ VoxelFilter::Slot& VoxelFilter::Find(std::int64_t key) {
 void VoxelFilter::Grow() {
   std::vector<Slot> old(2 * slots_.size(), Slot{0, 0.0F, kEmptySlot});
   old.swap(slots_);
+  slot_bits_ = Log2(slots_.size());
   for (std::uint32_t& u : used_) {
     Slot& s = Find(old[u].key);
     s = old[u];
@@ -65,7 +71,10 @@ void VoxelFilter::Grow() {
 
 // Empties only the slots this scan filled: no pass over the whole table.
 void VoxelFilter::Clear() {
-  if (slots_.empty()) slots_.assign(kInitialSlots, Slot{0, 0.0F, kEmptySlot});
+  if (slots_.empty()) {
+    slots_.assign(kInitialSlots, Slot{0, 0.0F, kEmptySlot});
+    slot_bits_ = Log2(kInitialSlots);
+  }
   for (std::uint32_t u : used_) slots_[u].index = kEmptySlot;
   used_.clear();
 }

@@ -33,6 +33,7 @@ class VoxelFilter {
   void CollectAscending(std::size_t point_count, std::vector<std::uint32_t>* kept);
 
   std::vector<Slot> slots_;             // power-of-two size, at most half full
+  unsigned slot_bits_ = 0;              // log2(slots_.size())
   std::vector<std::uint32_t> used_;     // slot numbers filled in this scan (to clear and collect)
   std::vector<std::uint8_t> winner_;    // per point of the scan: 1 when it won its voxel
 };

@@ -47,6 +47,25 @@ TEST(RingDecimator, StartScanRestartsEveryRing) {
   EXPECT_FALSE(decimator.Keep(2));
 }
 
+// The countdown keeps exactly the points the rule "the k-th point of a ring (from 0) is kept when
+// k % every == 0" keeps, for rings in an irregular order and across scans.
+TEST(RingDecimator, KeepsWhatTheModuloRuleKeeps) {
+  for (std::uint32_t every : {2U, 3U, 4U, 7U}) {
+    RingDecimator decimator(every);
+    for (int scan = 0; scan < 3; ++scan) {
+      decimator.StartScan();
+      std::vector<std::uint32_t> seen(40, 0);
+      std::uint32_t state = 12345U + static_cast<std::uint32_t>(scan);
+      for (int i = 0; i < 2000; ++i) {
+        state = state * 1664525U + 1013904223U;  // a fixed LCG: the ring order is irregular
+        const auto ring = static_cast<std::uint16_t>((state >> 16) % (scan == 0 ? 8U : 40U));
+        const bool expected = seen[ring]++ % every == 0;
+        ASSERT_EQ(decimator.Keep(ring), expected) << "every " << every << " scan " << scan << " point " << i;
+      }
+    }
+  }
+}
+
 TEST(RingDecimator, OneKeepsEverythingAndZeroActsAsOne) {
   for (std::uint32_t every : {0U, 1U}) {
     RingDecimator decimator(every);

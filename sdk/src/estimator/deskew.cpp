@@ -83,12 +83,18 @@ void PoseAt(const std::vector<ImuKnot>& knots, TimeNs t, Eigen::Matrix3d* rotati
   *position = k.position + k.velocity * tau + 0.5 * k.accel_world * tau * tau;
 }
 
-void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
-                std::vector<Eigen::Vector3f>* out) {
-  out->resize(scan.points.size());
+namespace {
+
+// The deskew loop over `count` points, the k-th being point_at(k) (a scan's own points, or the
+// ones an index list selects from it).
+template <typename PointAt>
+void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time, TimeNs end_time,
+                  const std::vector<ImuKnot>& knots, const NavState& state, std::vector<Eigen::Vector3f>* out) {
+  out->resize(count);
   if (knots.empty()) {
-    for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      (*out)[i] = Eigen::Vector3f(scan.points[i].x, scan.points[i].y, scan.points[i].z);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Point& pt = point_at(i);
+      (*out)[i] = Eigen::Vector3f(pt.x, pt.y, pt.z);
     }
     return;
   }
@@ -105,9 +111,9 @@ void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& k
   bool have_last = false;
   ExpRotation rotation(Eigen::Vector3d::Zero());
   Eigen::Vector3d drift = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < scan.points.size(); ++i) {
-    const Point& pt = scan.points[i];
-    const TimeNs t = PointTime(scan.start_time, pt);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point& pt = point_at(i);
+    const TimeNs t = PointTime(start_time, pt);
     if (!have_last || t != last_t) {
       hint = KnotIndex(end_knots, t, hint);
       const EndFrameKnot& k = end_knots[hint];
@@ -122,6 +128,21 @@ void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& k
     // Into the world at the point's time, then into the LiDAR frame at the end (one knot matrix).
     (*out)[i] = (k.m * rotation.Rotate(imu_t) + k.c + drift).cast<float>();
   }
+}
+
+}  // namespace
+
+void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
+                std::vector<Eigen::Vector3f>* out) {
+  const auto point_at = [&scan](std::size_t i) -> const Point& { return scan.points[i]; };
+  DeskewPoints(scan.points.size(), point_at, scan.start_time, end_time, knots, state, out);
+}
+
+void DeskewSelected(const std::vector<Point>& points, const std::vector<std::uint32_t>& indices, TimeNs start_time,
+                    TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
+                    std::vector<Eigen::Vector3f>* out) {
+  const auto point_at = [&points, &indices](std::size_t k) -> const Point& { return points[indices[k]]; };
+  DeskewPoints(indices.size(), point_at, start_time, end_time, knots, state, out);
 }
 
 std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots,

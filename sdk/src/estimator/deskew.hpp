@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 #include "estimator/nav_state.hpp"
@@ -35,5 +36,10 @@ std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const
 /// The same into `out` (resized; its capacity is reused from scan to scan).
 void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
                 std::vector<Eigen::Vector3f>* out);
+/// The same for the points `points[indices[k]]` (k in order) of a scan that starts at `start_time`
+/// (their time_offset_ns counts from it), without copying them into a Scan first.
+void DeskewSelected(const std::vector<Point>& points, const std::vector<std::uint32_t>& indices, TimeNs start_time,
+                    TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
+                    std::vector<Eigen::Vector3f>* out);
 
 }  // namespace sextant::estimator

@@ -433,8 +433,7 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   kept.start_time = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
   kept.end_time = t_end;
   kept.points.clear();
-  std::vector<std::uint32_t>& kept_index = kept_index_;
-  kept_index.clear();
+  std::vector<std::uint32_t>& kept_index = kept_index_;  // resized (not cleared) below
   const double blind2 = config_.blind * config_.blind;
   // The range-image segmentation needs every beam's neighbours: it sees the scan before the
   // point_filter_num decimation, which then applies to what it kept.
@@ -442,8 +441,8 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   std::vector<std::uint8_t>& decimated = decimated_;
   decimated.assign(segment ? scan.points.size() : 0, 0);
   decimator_.StartScan();
-  // Written in place and cut to the kept count after the loop (no push_back bookkeeping per point).
-  kept.points.resize(scan.points.size());
+  // The kept indices are written in place and cut to their count after the loop. The points are
+  // copied only for the segmentation; otherwise deskew reads them through the indices.
   kept_index.resize(scan.points.size());
   std::size_t kept_count = 0;
   for (std::uint32_t i = 0; i < scan.points.size(); ++i) {
@@ -459,12 +458,12 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
       continue;
     }
     if (skip && !segment) continue;
-    if (segment) decimated[i] = skip ? 1 : 0;
-    kept.points[kept_count] = p;
-    kept_index[kept_count] = i;
-    ++kept_count;
+    if (segment) {
+      decimated[i] = skip ? 1 : 0;
+      kept.points.push_back(p);
+    }
+    kept_index[kept_count++] = i;
   }
-  kept.points.resize(kept_count);
   kept_index.resize(kept_count);
   std::vector<std::uint8_t> ground;  // ground_weight: 1 per ground point of `kept`
   if (segment) {
@@ -472,7 +471,11 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
     DropDecimated(decimated, &kept, &kept_index, &ground);
   }
   std::vector<Eigen::Vector3f>& deskewed = deskewed_;
-  estimator::DeskewScan(kept, t_end, knots, state_, &deskewed);
+  if (segment) {
+    estimator::DeskewScan(kept, t_end, knots, state_, &deskewed);
+  } else {
+    estimator::DeskewSelected(scan.points, kept_index, kept.start_time, t_end, knots, state_, &deskewed);
+  }
   std::vector<std::uint32_t>& voxel = voxel_kept_;
   Downsample(deskewed, result, &voxel);
   std::vector<Eigen::Vector3f> out;

@@ -124,5 +124,46 @@ TEST(Deskew, PointsSharingATimeMatchThePointAlone) {
   }
 }
 
+TEST(Deskew, SelectedPointsMatchTheirCopyAsAScan) {
+  // The engine deskews the points an index list picks from the raw scan (with the LiDAR-IMU time
+  // offset applied to the start): bit-identical to copying them into a scan of their own.
+  NavState state;
+  state.extrinsic_rotation = math::Exp(Eigen::Vector3d(-0.03, 0.04, 0.2));
+  state.extrinsic_translation = Eigen::Vector3d(0.05, -0.1, 0.15);
+  std::vector<ImuKnot> knots;
+  for (int k = 0; k <= 10; ++k) {
+    ImuKnot knot;
+    knot.t = k * 10'000'000LL;
+    TruePose(NsToSeconds(knot.t), &knot.rotation, &knot.position);
+    knot.velocity = Eigen::Vector3d(2.0, -0.5, 0.1 * k);
+    knot.accel_world = Eigen::Vector3d(0.0, 0.3 * k, -0.1);
+    knot.omega = Eigen::Vector3d(0.2, -0.1 * k, 0.5 + 2.0 * k);
+    knots.push_back(knot);
+  }
+  std::vector<Point> raw;
+  for (std::uint32_t i = 0; i < 500; ++i) {
+    Point pt;
+    pt.x = 2.0F + 0.01F * static_cast<float>(i);
+    pt.y = -4.0F + 0.02F * static_cast<float>(i % 37);
+    pt.z = 0.5F - 0.003F * static_cast<float>(i % 11);
+    pt.time_offset_ns = (i / 3) * 600'000U;  // groups of three share a time
+    raw.push_back(pt);
+  }
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t i = 0; i < raw.size(); i += 1 + i % 4) indices.push_back(i);
+  const TimeNs start = 1'500'000;  // the scan's start with the time offset
+  const TimeNs end = 100'000'000;
+  Scan copy;
+  copy.start_time = start;
+  for (std::uint32_t i : indices) copy.points.push_back(raw[i]);
+  std::vector<Eigen::Vector3f> selected;
+  DeskewSelected(raw, indices, start, end, knots, state, &selected);
+  const std::vector<Eigen::Vector3f> expected = DeskewScan(copy, end, knots, state);
+  ASSERT_EQ(selected.size(), indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) EXPECT_EQ(selected[k], expected[k]) << "point " << k;
+  const Eigen::Vector3f first(raw[indices[0]].x, raw[indices[0]].y, raw[indices[0]].z);
+  EXPECT_GT((selected[0] - first).norm(), 1e-3F);  // it was moved
+}
+
 }  // namespace
 }  // namespace sextant::estimator

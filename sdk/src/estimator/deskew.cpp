@@ -10,16 +10,37 @@
 namespace sextant::estimator {
 namespace {
 
+// Three doubles: the per-point arithmetic below is written on scalars (Eigen's fixed-size Vector3d
+// code spends as many instructions on packing and shuffling SSE registers as on the arithmetic).
+struct D3 {
+  double x;
+  double y;
+  double z;
+};
+
+D3 Cross(const D3& u, const D3& v) { return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x}; }
+
+// m·v + o in the operation order of the Eigen 3.4 expression `m * v + o` (SSE2) this code replaced:
+// rows 0 and 1 sum left to right, row 2 as m20·x + (m21·y + m22·z). Keeping that order kept every
+// deskewed point bit-identical (checked on whole sequences); any fixed order is deterministic.
+D3 MulAdd(const Eigen::Matrix3d& m, const D3& v, const D3& o) {
+  return {m(0, 0) * v.x + m(0, 1) * v.y + m(0, 2) * v.z + o.x, m(1, 0) * v.x + m(1, 1) * v.y + m(1, 2) * v.z + o.y,
+          (m(2, 0) * v.x + (m(2, 1) * v.y + m(2, 2) * v.z)) + o.z};
+}
+
+D3 ToD3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 // Exp(φ)·v by Rodrigues on the vector (no 3×3 matrix built): v + a·(φ×v) + b·φ×(φ×v), with
 // a = sin θ/θ, b = (1 − cos θ)/θ². The coefficients depend on the time only: points sharing a
 // firing time (a Livox shot's lines) share them.
 struct ExpRotation {
-  Eigen::Vector3d phi = Eigen::Vector3d::Zero();
+  D3 phi{0.0, 0.0, 0.0};
   double a = 1.0;
   double b = 0.5;
 
-  explicit ExpRotation(const Eigen::Vector3d& rotation_vector) : phi(rotation_vector) {
-    const double t2 = phi.squaredNorm();
+  ExpRotation() = default;
+  explicit ExpRotation(const D3& rotation_vector) : phi(rotation_vector) {
+    const double t2 = phi.x * phi.x + phi.y * phi.y + phi.z * phi.z;
     if (t2 < 1e-2) {
       // θ < 0.1 rad (the usual rotation between IMU samples): the series to θ⁸, whose first
       // omitted terms (θ¹⁰/11!, θ¹⁰/12!) are below 3e-18, without sqrt, sin and cos per point.
@@ -31,9 +52,10 @@ struct ExpRotation {
       b = (1.0 - std::cos(theta)) / t2;
     }
   }
-  Eigen::Vector3d Rotate(const Eigen::Vector3d& v) const {
-    const Eigen::Vector3d c = phi.cross(v);
-    return v + a * c + b * phi.cross(c);
+  D3 Rotate(const D3& v) const {
+    const D3 c = Cross(phi, v);
+    const D3 cc = Cross(phi, c);
+    return {v.x + a * c.x + b * cc.x, v.y + a * c.y + b * cc.y, v.z + a * c.z + b * cc.z};
   }
 };
 
@@ -63,11 +85,14 @@ std::vector<EndFrameKnot> ToEndFrame(const std::vector<ImuKnot>& knots, const Ei
   return out;
 }
 
-// Index of the last knot with t_k <= t (0 when t precedes all); `hint` is the previous answer:
-// points come in firing order, so the answer is usually the same knot or the next one.
-std::size_t KnotIndex(const std::vector<EndFrameKnot>& knots, TimeNs t, std::size_t hint) {
-  const std::size_t n = knots.size();
-  if (hint < n && knots[hint].t <= t && (hint + 1 == n || t < knots[hint + 1].t)) return hint;
+// Whether knot k (< size) is the last one with t_k <= t. Points come in firing order, so the
+// previous point's knot usually is: checked inline before the search.
+bool KnotCovers(const std::vector<EndFrameKnot>& knots, std::size_t k, TimeNs t) {
+  return knots[k].t <= t && (k + 1 == knots.size() || t < knots[k + 1].t);
+}
+
+// Index of the last knot with t_k <= t (0 when t precedes all).
+std::size_t KnotIndex(const std::vector<EndFrameKnot>& knots, TimeNs t) {
   auto it = std::upper_bound(knots.begin(), knots.end(), t, [](TimeNs time, const EndFrameKnot& k) { return time < k.t; });
   return it == knots.begin() ? 0 : static_cast<std::size_t>(it - knots.begin()) - 1;
 }
@@ -103,30 +128,32 @@ void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time,
   PoseAt(knots, end_time, &r_end, &p_end);
   const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end, state);
   const Eigen::Matrix3d& r_li = state.extrinsic_rotation;
-  const Eigen::Vector3d& p_li = state.extrinsic_translation;
+  const D3 p_li = ToD3(state.extrinsic_translation);
   // Per distinct point time (consecutive points often share one): the knot, the rotation and the
   // drift (V + A τ) τ; the same arithmetic as per point, so the result is bit-identical.
   std::size_t hint = 0;
   TimeNs last_t = 0;
   bool have_last = false;
-  ExpRotation rotation(Eigen::Vector3d::Zero());
-  Eigen::Vector3d drift = Eigen::Vector3d::Zero();
+  ExpRotation rotation;
+  D3 drift{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < count; ++i) {
     const Point& pt = point_at(i);
     const TimeNs t = PointTime(start_time, pt);
     if (!have_last || t != last_t) {
-      hint = KnotIndex(end_knots, t, hint);
+      if (!KnotCovers(end_knots, hint, t)) hint = KnotIndex(end_knots, t);
       const EndFrameKnot& k = end_knots[hint];
       const double tau = NsToSeconds(t - k.t);
-      rotation = ExpRotation(k.omega * tau);
-      drift = (k.v + k.a * tau) * tau;
+      rotation = ExpRotation({k.omega.x() * tau, k.omega.y() * tau, k.omega.z() * tau});
+      drift = {(k.v.x() + k.a.x() * tau) * tau, (k.v.y() + k.a.y() * tau) * tau, (k.v.z() + k.a.z() * tau) * tau};
       last_t = t;
       have_last = true;
     }
     const EndFrameKnot& k = end_knots[hint];
-    const Eigen::Vector3d imu_t = r_li * Eigen::Vector3d(pt.x, pt.y, pt.z) + p_li;
+    const D3 imu_t = MulAdd(r_li, {pt.x, pt.y, pt.z}, p_li);
     // Into the world at the point's time, then into the LiDAR frame at the end (one knot matrix).
-    (*out)[i] = (k.m * rotation.Rotate(imu_t) + k.c + drift).cast<float>();
+    const D3 end = MulAdd(k.m, rotation.Rotate(imu_t), ToD3(k.c));
+    (*out)[i] = Eigen::Vector3f(static_cast<float>(end.x + drift.x), static_cast<float>(end.y + drift.y),
+                                static_cast<float>(end.z + drift.z));
   }
 }
 

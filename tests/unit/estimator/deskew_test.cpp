@@ -124,6 +124,54 @@ TEST(Deskew, PointsSharingATimeMatchThePointAlone) {
   }
 }
 
+TEST(Deskew, MatchesTheDirectFormulaOnEveryAxis) {
+  // Rotation about all three axes, acceleration, a tilted extrinsic: each deskewed point equals
+  // R_ILᵀ(R_endᵀ(R(t)(R_IL p + p_IL) + p(t) − p_end) − p_IL) with the pose at the point's time from
+  // PoseAt (math::Exp, matrices), to float precision.
+  NavState state;
+  state.extrinsic_rotation = math::Exp(Eigen::Vector3d(0.3, -0.2, 0.5));
+  state.extrinsic_translation = Eigen::Vector3d(-0.2, 0.15, 0.3);
+  std::vector<ImuKnot> knots;
+  for (int k = 0; k <= 10; ++k) {
+    ImuKnot knot;
+    knot.t = k * 10'000'000LL;
+    knot.rotation = math::Exp(Eigen::Vector3d(0.1 * k, -0.05 * k, 0.2 + 0.03 * k));
+    knot.position = Eigen::Vector3d(0.3 * k, -0.1 * k, 0.02 * k * k);
+    knot.velocity = Eigen::Vector3d(3.0, -1.0, 0.4 * k);
+    knot.accel_world = Eigen::Vector3d(0.5 * k, -2.0, 1.0);
+    knot.omega = Eigen::Vector3d(2.0, -1.5 + 0.2 * k, 3.0);
+    knots.push_back(knot);
+  }
+  Scan scan;
+  scan.start_time = 2'000'000;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    Point pt;
+    pt.x = 4.0F - 0.03F * static_cast<float>(i % 50);
+    pt.y = -3.0F + 0.02F * static_cast<float>(i);
+    pt.z = 1.0F - 0.01F * static_cast<float>(i % 7);
+    pt.time_offset_ns = i * 320'000U;
+    scan.points.push_back(pt);
+  }
+  const TimeNs end = 100'000'000;
+  const std::vector<Eigen::Vector3f> deskewed = DeskewScan(scan, end, knots, state);
+  Eigen::Matrix3d r_end;
+  Eigen::Vector3d p_end;
+  PoseAt(knots, end, &r_end, &p_end);
+  const Eigen::Matrix3d& r_il = state.extrinsic_rotation;
+  const Eigen::Vector3d& p_il = state.extrinsic_translation;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    Eigen::Matrix3d r;
+    Eigen::Vector3d p;
+    PoseAt(knots, PointTime(scan.start_time, scan.points[i]), &r, &p);
+    const Eigen::Vector3d raw(scan.points[i].x, scan.points[i].y, scan.points[i].z);
+    const Eigen::Vector3d expected = r_il.transpose() * (r_end.transpose() * (r * (r_il * raw + p_il) + p - p_end) - p_il);
+    worst = std::max(worst, (deskewed[i].cast<double>() - expected).norm());
+    ASSERT_GT((raw - expected).norm(), 1e-2) << "point " << i;  // the motion moves every point
+  }
+  EXPECT_LT(worst, 2e-6);  // float rounding of coordinates of a few metres
+}
+
 TEST(Deskew, SelectedPointsMatchTheirCopyAsAScan) {
   // The engine deskews the points an index list picks from the raw scan (with the LiDAR-IMU time
   // offset applied to the start): bit-identical to copying them into a scan of their own.

@@ -152,59 +152,119 @@ inline void IkdNode::set_pack(std::uint32_t v) {
   flags = static_cast<std::uint8_t>((flags & kLabelMask) | (bits << kPackShift));
 }
 
-/// Chunked node allocator. Thread-safety: none (owned by one tree).
+/// Chunked node allocator whose footprint follows the live nodes.
+///
+/// Every chunk has its own free list and live count. Single nodes (inserted leaves, the upper
+/// levels of a rebuilt sub-tree) come from the free lists first; runs of consecutive indices (a
+/// rebuilt sub-tree's blocks, at most one chunk) come from the "bump" chunk, which is the
+/// lowest-numbered released chunk slot when a new one is needed. A chunk whose last live node is
+/// freed goes back to the allocator at once. A compaction (IkdTree) marks the emptiest chunks as
+/// victims, moves their live nodes elsewhere and so releases them one by one: the pool never
+/// holds a second copy of the tree. All choices are by index order: deterministic.
+///
+/// Thread-safety: none (owned by one tree).
 class IkdNodePool {
  public:
   static constexpr std::uint32_t kChunkBits = 10;
   static constexpr std::uint32_t kChunkSize = 1U << kChunkBits;
 
+  static std::uint32_t ChunkOf(std::uint32_t i) { return i >> kChunkBits; }
   /// Whether nodes [first, first + count) lie in one chunk (then they are one plain array).
   static bool OneChunk(std::uint32_t first, std::uint32_t count) {
     return (first >> kChunkBits) == ((first + count - 1) >> kChunkBits);
   }
-  IkdNode& operator[](std::uint32_t i) { return chunks_[i >> kChunkBits][i & (kChunkSize - 1)]; }
+  IkdNode& operator[](std::uint32_t i) { return nodes_[i >> kChunkBits][i & (kChunkSize - 1)]; }
   const IkdNode& operator[](std::uint32_t i) const {
-    return chunks_[i >> kChunkBits][i & (kChunkSize - 1)];
+    return nodes_[i >> kChunkBits][i & (kChunkSize - 1)];
   }
 
+  /// One node: a free slot of a non-victim chunk if there is one, else from the bump chunk.
   std::uint32_t Alloc() {
-    if (free_head_ != kNilNode) {
-      const std::uint32_t i = free_head_;
-      free_head_ = (*this)[i].left;
-      --free_count_;
+    while (!with_free_.empty()) {
+      Chunk& c = info_[with_free_.back()];
+      if (c.free_count == 0 || c.victim) {  // stale entry: emptied, released or being evacuated
+        c.listed = false;
+        with_free_.pop_back();
+        continue;
+      }
+      const std::uint32_t i = c.free_head;
+      c.free_head = (*this)[i].left;
+      --c.free_count;
+      ++c.live;
+      ++live_count_;
       return i;
     }
-    if ((high_water_ & (kChunkSize - 1)) == 0) {
-      chunks_.push_back(std::make_unique<IkdNode[]>(kChunkSize));
-    }
-    return high_water_++;
+    return AllocRun(1);
   }
-  /// `count` consecutive indices from the high-water mark (a packed sub-tree), never the free list.
-  std::uint32_t AllocRange(std::uint32_t count) {
-    const std::uint32_t first = high_water_;
-    high_water_ += count;
-    while (chunks_.size() * std::size_t{kChunkSize} < high_water_) {
-      chunks_.push_back(std::make_unique<IkdNode[]>(kChunkSize));
+  /// `count` (1..kChunkSize) consecutive indices inside one chunk, from the bump chunk.
+  std::uint32_t AllocRun(std::uint32_t count) {
+    if (bump_ == kNilNode || (bump_ & (kChunkSize - 1)) + count > kChunkSize) {
+      OpenBumpChunk();
     }
+    const std::uint32_t first = bump_;
+    bump_ += count;
+    info_[ChunkOf(first)].live += count;
+    live_count_ += count;
+    if ((bump_ & (kChunkSize - 1)) == 0) bump_ = kNilNode;  // chunk full: next run opens another
     return first;
   }
   void Free(std::uint32_t i) {
-    (*this)[i].left = free_head_;
-    free_head_ = i;
-    ++free_count_;
+    const std::uint32_t ci = ChunkOf(i);
+    Chunk& c = info_[ci];
+    (*this)[i].left = c.free_head;
+    c.free_head = i;
+    ++c.free_count;
+    --c.live;
+    --live_count_;
+    if (c.live == 0) {
+      if (IsBumpChunk(ci)) bump_ = kNilNode;
+      Release(ci);
+    } else if (!c.listed && !c.victim) {
+      c.listed = true;
+      with_free_.push_back(ci);
+    }
   }
-  std::size_t FreeCount() const { return free_count_; }
-  std::size_t LiveCount() const { return high_water_ - free_count_; }
+  /// Slots held but not live (free lists and the bump chunk's unused tail).
+  std::size_t FreeCount() const { return held_chunks_ * std::size_t{kChunkSize} - live_count_; }
+  std::size_t LiveCount() const { return live_count_; }
   std::size_t Bytes() const {
-    return chunks_.size() * (kChunkSize * sizeof(IkdNode)) +
-           chunks_.capacity() * sizeof(std::unique_ptr<IkdNode[]>);
+    return held_chunks_ * (kChunkSize * sizeof(IkdNode)) +
+           nodes_.capacity() * sizeof(std::unique_ptr<IkdNode[]>) +
+           info_.capacity() * sizeof(Chunk) + with_free_.capacity() * sizeof(std::uint32_t);
   }
+  /// Chunks holding memory now, and the most held since ResetPeak().
+  std::size_t HeldChunks() const { return held_chunks_; }
+  std::size_t PeakChunks() const { return peak_chunks_; }
+  void ResetPeak() { peak_chunks_ = held_chunks_; }
+
+  /// Compaction, step 1: marks the emptiest chunks (fewest live nodes, then lowest index; never
+  /// the bump chunk) as victims until at most `target_free` free slots stay outside them or their
+  /// live nodes would exceed `move_budget`. Returns the number of victims.
+  std::size_t MarkVictims(std::size_t target_free, std::size_t move_budget);
+  bool IsVictim(std::uint32_t i) const { return info_[ChunkOf(i)].victim; }
+  /// Compaction, step 2 (after every live node of the victims was moved): clears the marks.
+  /// Returns false if a victim still holds live nodes (a bug; the chunk is simply kept).
+  bool EndEvacuation();
 
  private:
-  std::vector<std::unique_ptr<IkdNode[]>> chunks_;
-  std::uint32_t high_water_ = 0;
-  std::uint32_t free_head_ = kNilNode;
-  std::size_t free_count_ = 0;
+  struct Chunk {
+    std::uint32_t live = 0;            ///< allocated nodes in the chunk
+    std::uint32_t free_head = kNilNode;  ///< the chunk's free list (through IkdNode::left)
+    std::uint32_t free_count = 0;      ///< nodes on that list
+    bool listed = false;               ///< in with_free_
+    bool victim = false;               ///< being evacuated by a compaction
+  };
+  bool IsBumpChunk(std::uint32_t chunk) const { return bump_ != kNilNode && ChunkOf(bump_) == chunk; }
+  void OpenBumpChunk();
+  void Release(std::uint32_t chunk);
+
+  std::vector<std::unique_ptr<IkdNode[]>> nodes_;  // null: released slot (hot: read per node)
+  std::vector<Chunk> info_;                        // per chunk slot
+  std::vector<std::uint32_t> with_free_;           // chunks that may have free slots (a stack)
+  std::uint32_t bump_ = kNilNode;                  // next index of the bump chunk, if any
+  std::size_t held_chunks_ = 0;
+  std::size_t peak_chunks_ = 0;
+  std::size_t live_count_ = 0;
 };
 
 }  // namespace sextant::map

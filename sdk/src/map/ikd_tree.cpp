@@ -146,11 +146,80 @@ std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
   return first;
 }
 
+// Sub-trees of up to kPackMax nodes become blocks (one run of consecutive indices, inside one
+// chunk), the levels above them single nodes. Slots come in pre-order from the replaced sub-tree's
+// (recycle_, ascending: its old blocks were runs, so they form long consecutive stretches); a
+// block that does not fit the rest of the stretch is split (its root a single node) if it is
+// larger than a scanned block, otherwise the rest is given back and the next stretch tried. When
+// the recycled slots run out, the pool provides (free slots for single nodes, runs from its bump
+// chunk).
+std::uint32_t IkdTree::MaterializeRange(const std::vector<MapEntry>& e,
+                                        const std::vector<std::uint8_t>& axes, std::size_t a,
+                                        std::size_t b) {
+  if (a >= b) return kNilNode;
+  const auto count = static_cast<std::uint32_t>(b - a);
+  for (;;) {
+    const std::uint32_t avail = RecycledRun(count);
+    if (count <= kPackMax && (avail == count || avail == 0)) {
+      return MaterializeAt(e, axes, a, b, avail == count ? TakeRecycled(count) : pool_.AllocRun(count));
+    }
+    if (count > kScanMaxSize) break;
+    for (std::uint32_t k = 0; k < avail; ++k) pool_.Free(recycle_[recycle_pos_ + k]);
+    recycle_pos_ += avail;
+  }
+  const std::size_t mid = a + (b - a) / 2;
+  const std::uint32_t i = recycle_pos_ < recycle_.size() ? TakeRecycled(1) : pool_.Alloc();
+  const std::uint32_t l = MaterializeRange(e, axes, a, mid);
+  const std::uint32_t r = MaterializeRange(e, axes, mid + 1, b);
+  IkdNode& node = pool_[i];
+  node = IkdNode{};
+  node.p = e[mid].p;
+  node.set_id(e[mid].id);
+  node.axis_bits = axes[mid];
+  node.left = l;
+  node.right = r;
+  Update(i);
+  return i;
+}
+
+// Consecutive recycled slots at the cursor inside one chunk, at most `want` (0: none left).
+std::uint32_t IkdTree::RecycledRun(std::uint32_t want) const {
+  if (recycle_pos_ >= recycle_.size()) return 0;
+  const std::uint32_t s = recycle_[recycle_pos_];
+  std::uint32_t len = 1;
+  while (len < want && recycle_pos_ + len < recycle_.size() && recycle_[recycle_pos_ + len] == s + len &&
+         IkdNodePool::ChunkOf(s + len) == IkdNodePool::ChunkOf(s)) {
+    ++len;
+  }
+  return len;
+}
+
+std::uint32_t IkdTree::TakeRecycled(std::uint32_t count) {
+  const std::uint32_t first = recycle_[recycle_pos_];
+  recycle_pos_ += count;
+  return first;
+}
+
+// Builds the sub-tree in the slots of the one it replaces where they form runs (the old one's
+// blocks were runs, sorted they still are), the rest from the pool; what is left is freed.
 std::uint32_t IkdTree::Materialize(const std::vector<MapEntry>& e,
                                    const std::vector<std::uint8_t>& axes) {
-  if (e.empty()) return kNilNode;
-  const std::uint32_t first = pool_.AllocRange(static_cast<std::uint32_t>(e.size()));
-  return MaterializeAt(e, axes, 0, e.size(), first);
+  const std::uint32_t root = MaterializeRange(e, axes, 0, e.size());
+  for (std::size_t i = recycle_pos_; i < recycle_.size(); ++i) pool_.Free(recycle_[i]);
+  recycle_pos_ = 0;
+  if (recycle_.capacity() > 4U * config_.rebuild_parallel_min) {
+    std::vector<std::uint32_t>().swap(recycle_);
+  } else {
+    recycle_.clear();
+  }
+  return root;
+}
+
+void IkdTree::CollectNodes(std::uint32_t n, std::vector<std::uint32_t>& out) const {
+  if (n == kNilNode) return;
+  out.push_back(n);
+  CollectNodes(pool_[n].left, out);
+  CollectNodes(pool_[n].right, out);
 }
 
 void IkdTree::FreeRec(std::uint32_t n) {
@@ -162,22 +231,29 @@ void IkdTree::FreeRec(std::uint32_t n) {
   pool_.Free(n);
 }
 
-// Links new_root where old_root hung and refreshes the ancestors. Ancestors are pushed down first
-// so that their counters are exact before they are recomputed.
-void IkdTree::ReplaceSubtree(const std::vector<std::uint32_t>& path, std::uint32_t old_root,
-                             std::uint32_t new_root) {
+// Hands the sub-tree's slots to the next Materialize, so its replacement takes them (the caller
+// holds the points). Ancestors are pushed down first so that their counters are exact
+// when AttachSubtree recomputes them. Returns the link that held old_root (now nil): pool
+// addresses never move and an ancestor's chunk is never released, so it stays valid.
+std::uint32_t* IkdTree::DetachSubtree(const std::vector<std::uint32_t>& path,
+                                      std::uint32_t old_root) {
   PushDownPath(path);
-  FreeRec(old_root);
-  if (path.empty()) {
-    root_ = new_root;
-  } else {
+  std::uint32_t* link = &root_;
+  if (!path.empty()) {
     IkdNode& parent = pool_[path.back()];
-    if (parent.left == old_root) {
-      parent.left = new_root;
-    } else {
-      parent.right = new_root;
-    }
+    link = parent.left == old_root ? &parent.left : &parent.right;
   }
+  recycle_.clear();
+  recycle_pos_ = 0;
+  CollectNodes(old_root, recycle_);  // still allocated: Materialize reuses or frees them
+  std::sort(recycle_.begin(), recycle_.end());
+  *link = kNilNode;
+  return link;
+}
+
+void IkdTree::AttachSubtree(const std::vector<std::uint32_t>& path, std::uint32_t* link,
+                            std::uint32_t new_root) {
+  *link = new_root;
   for (std::size_t i = path.size(); i > 0; --i) {
     Update(path[i - 1]);
     pool_[path[i - 1]].set_pack(0);
@@ -189,8 +265,8 @@ void IkdTree::RebuildInline(std::uint32_t n, const std::vector<std::uint32_t>& p
   scratch_.clear();
   CollectValid(n, scratch_);
   BuildBalancedOrder(scratch_, scratch_axes_);
-  const std::uint32_t fresh = Materialize(scratch_, scratch_axes_);
-  ReplaceSubtree(path, n, fresh);
+  std::uint32_t* link = DetachSubtree(path, n);
+  AttachSubtree(path, link, Materialize(scratch_, scratch_axes_));
   ++counters_.rebuilds_inline;
   if (scratch_.capacity() > 2U * config_.rebuild_parallel_min) {
     // A whole-tree rebuild (inline mode) must not leave a copy of the map behind.
@@ -225,6 +301,7 @@ void IkdTree::PollRebuild(bool wait) {
   const std::vector<std::uint32_t> path = std::move(job_path_);
   job_path_.clear();
   recording_ = false;
+  std::uint32_t* link = DetachSubtree(path, old_root);
   std::uint32_t fresh = Materialize(job->entries, job->axes);
   for (const LoggedOp& op : log_) {
     path_.clear();
@@ -242,7 +319,7 @@ void IkdTree::PollRebuild(bool wait) {
   } else {
     log_.clear();
   }
-  ReplaceSubtree(path, old_root, fresh);
+  AttachSubtree(path, link, fresh);
   ++counters_.rebuilds_parallel;
 }
 
@@ -260,48 +337,6 @@ void IkdTree::MaybeRebalance() {
   } else if (!JobActive()) {
     SpawnRebuild(n, path);
   }
-}
-
-// Pre-order into a fresh pool (consecutive indices): every sub-tree of the copy is a block.
-// Sub-trees with nothing valid left (deleted leaves, tree-deleted labels) are dropped on the way:
-// the lazily deleted nodes a rebuild has not reached yet cost nothing after a compaction. Boxes
-// stay as they are (still conservative); sizes are recounted.
-std::uint32_t IkdTree::CopyRec(std::uint32_t n, IkdNodePool& to) const {
-  if (n == kNilNode) return kNilNode;
-  const IkdNode& src = pool_[n];
-  if (src.invalid == src.size) return kNilNode;
-  const std::uint32_t i = to.Alloc();
-  to[i] = src;
-  const std::uint32_t l = CopyRec(src.left, to);
-  const std::uint32_t r = CopyRec(src.right, to);
-  IkdNode& dst = to[i];
-  dst.left = l;
-  dst.right = r;
-  dst.size = 1;
-  dst.invalid = (src.flags & kNodeDeleted) != 0 ? 1U : 0U;
-  for (const std::uint32_t c : {l, r}) {
-    if (c == kNilNode) continue;
-    dst.size += to[c].size;
-    dst.invalid += to[c].invalid;
-  }
-  dst.set_pack(dst.size);
-  dst.axis_bits = src.axis();  // both children now inside the copy's block: no escapes
-  return i;
-}
-
-// Rebuilds free nodes into the pool (a rebuilt sub-tree takes fresh consecutive indices). When
-// more than live / kCompactDivisor nodes are free (6 B per live node at most), copy the live nodes
-// into a fresh pool, dropping sub-trees with nothing valid (lazily deleted ones no rebuild has
-// reached); the old chunks go back to the system. A copy needs live / 8 nodes freed since the
-// last one, so copying costs O(1) per freed node.
-void IkdTree::MaybeCompact() {
-  if (JobActive()) return;
-  const std::size_t free = pool_.FreeCount();
-  if (free < IkdNodePool::kChunkSize || free <= pool_.LiveCount() / kCompactDivisor) return;
-  IkdNodePool fresh;
-  root_ = CopyRec(root_, fresh);
-  pool_ = std::move(fresh);
-  ++counters_.compactions;
 }
 
 void IkdTree::Sync() {
@@ -732,7 +767,7 @@ std::size_t IkdTree::MemoryUsage() const {
   std::size_t bytes = sizeof(*this) + pool_.Bytes();
   bytes += (path_.capacity() + candidate_.path.capacity() + job_path_.capacity()) *
            sizeof(std::uint32_t);
-  bytes += log_.capacity() * sizeof(LoggedOp);
+  bytes += log_.capacity() * sizeof(LoggedOp) + recycle_.capacity() * sizeof(std::uint32_t);
   bytes += (scratch_.capacity() + cube_hits_.capacity()) * sizeof(MapEntry);
   bytes += scratch_axes_.capacity() + batch_.capacity() * sizeof(KeyedEntry);
   if (job_) bytes += sizeof(RebuildJob) + job_->entries.capacity() * sizeof(MapEntry);

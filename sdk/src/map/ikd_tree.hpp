@@ -45,6 +45,14 @@ class IkdTree final : public PointMap {
   std::size_t Height() const;
   /// Checks every stored attribute against a recomputation; false on the first mismatch.
   bool CheckInvariants() const;
+  /// The node pool's occupancy (tests: its footprint follows the live nodes).
+  struct PoolStats {
+    std::size_t live_nodes = 0;  ///< nodes allocated (valid, deleted and not yet reclaimed)
+    std::size_t held_nodes = 0;  ///< node slots in the chunks held now
+    std::size_t peak_held_nodes = 0;  ///< most slots held at once since ResetPoolPeak()
+  };
+  PoolStats Pool() const;
+  void ResetPoolPeak() { pool_.ResetPeak(); }
 
  private:
   /// A deletion predicate: inside `box`, and optionally in cube `key` and not point `except`.
@@ -91,6 +99,11 @@ class IkdTree final : public PointMap {
   void BoundsRec(std::uint32_t n, Box& acc) const;
   void FreeRec(std::uint32_t n);
   std::uint32_t Materialize(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes);
+  std::uint32_t RecycledRun(std::uint32_t want) const;
+  std::uint32_t TakeRecycled(std::uint32_t count);
+  void CollectNodes(std::uint32_t n, std::vector<std::uint32_t>& out) const;
+  std::uint32_t MaterializeRange(const std::vector<MapEntry>& e,
+                                 const std::vector<std::uint8_t>& axes, std::size_t a, std::size_t b);
   std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
                               std::size_t a, std::size_t b, std::uint32_t first);
   void KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const;
@@ -124,14 +137,22 @@ class IkdTree final : public PointMap {
   void SpawnRebuild(std::uint32_t n, const std::vector<std::uint32_t>& path);
   void PollRebuild(bool wait);
   void PushDownPath(const std::vector<std::uint32_t>& path);
-  void ReplaceSubtree(const std::vector<std::uint32_t>& path, std::uint32_t old_root,
-                      std::uint32_t new_root);
+  std::uint32_t* DetachSubtree(const std::vector<std::uint32_t>& path, std::uint32_t old_root);
+  void AttachSubtree(const std::vector<std::uint32_t>& path, std::uint32_t* link,
+                     std::uint32_t new_root);
+
+  // Compaction (ikd_tree_compact.cpp).
   void MaybeCompact();
-  std::uint32_t CopyRec(std::uint32_t n, IkdNodePool& to) const;
+  std::uint32_t PruneRec(std::uint32_t n);
+  std::uint32_t RelocateRec(std::uint32_t n);
+  std::uint32_t MoveNode(std::uint32_t n);
+  std::uint32_t MoveBlock(std::uint32_t n, std::uint32_t pack);
+  std::uint32_t CopyUnitRec(std::uint32_t n, std::uint32_t& next);
   bool JobActive() const { return job_ != nullptr; }
 
   IkdTreeConfig config_;
   IkdNodePool pool_;
+  std::size_t next_compaction_free_ = 0;  // free slots needed before the next compaction
   std::uint32_t root_ = kNilNode;
   PointId next_id_ = 0;
   MapCounters counters_;
@@ -146,6 +167,8 @@ class IkdTree final : public PointMap {
   std::vector<LoggedOp> log_;            // operations since the snapshot
   std::unique_ptr<RebuildWorker> worker_;
 
+  std::vector<std::uint32_t> recycle_;   // slots of the sub-tree being replaced, ascending
+  std::size_t recycle_pos_ = 0;          // the first not yet reused
   std::vector<MapEntry> scratch_;        // reused buffers (no allocation per call)
   std::vector<std::uint8_t> scratch_axes_;
   std::vector<MapEntry> cube_hits_;

@@ -50,7 +50,7 @@ struct MapCounters {
   std::uint64_t evicted = 0;              ///< iVox: points removed with least-recently-used voxels
   std::uint64_t rebuilds_inline = 0;      ///< ikd-Tree: sub-tree rebuilds done in the caller's thread
   std::uint64_t rebuilds_parallel = 0;    ///< ikd-Tree: sub-tree rebuilds done by the worker thread
-  std::uint64_t compactions = 0;          ///< ikd-Tree: node pool copies that returned free memory
+  std::uint64_t compactions = 0;          ///< ikd-Tree: node pool compactions (emptiest chunks evacuated)
 };
 
 /// An incremental point map.

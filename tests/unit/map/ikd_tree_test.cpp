@@ -17,6 +17,8 @@ namespace {
 
 using testing::Rng;
 
+std::size_t rng_index(Rng& rng, std::size_t n) { return static_cast<std::size_t>(rng() % n); }
+
 IkdTreeConfig Mode(RebuildMode mode, std::uint32_t parallel_min = 1500) {
   IkdTreeConfig c;
   c.rebuild_mode = mode;
@@ -253,6 +255,126 @@ TEST(IkdTree, BlockScansWithEscapesAndLabelsMatchBruteForce) {
       }
     }
     EXPECT_TRUE(tree.CheckInvariants());
+  }
+}
+
+// A LIO map in small: a sensor drives along a street (ground and two walls), every step inserts
+// a scan with 0.25 m on-tree downsampling and box-deletes what falls out of a 60 m cube behind it,
+// so rebuilds, lazily deleted sub-trees, prunes and evacuations all cycle.
+struct StreetDrive {
+  Rng rng{77};
+  float x = 0.0F;
+  std::vector<MapPoint> Scan(std::size_t n) {
+    std::vector<MapPoint> pts(n);
+    for (MapPoint& p : pts) {
+      const float px = x + testing::Uniform(rng, -20.0F, 20.0F);
+      const std::uint64_t surface = rng() % 3;
+      if (surface == 0) {
+        p = {px, testing::Uniform(rng, -10.0F, 10.0F), 0.0F};
+      } else {
+        p = {px, surface == 1 ? -10.0F : 10.0F, testing::Uniform(rng, 0.0F, 6.0F)};
+      }
+    }
+    return pts;
+  }
+  Box Behind() const { return {{x - 1000.0F, -100.0F, -100.0F}, {x - 30.0F, 100.0F, 100.0F}}; }
+};
+
+// Issue #9: the pool's footprint follows the live nodes. After every synced operation the chunks
+// held stay within 1.3 x live plus two chunks inline, 1.5 x with parallel rebuilds (compaction
+// trigger live / 8, its hysteresis live / 64, run tails; measured up to ~1.27), and *during* an operation (rebuilds swapped in, compactions) the
+// pool never grows by more than live / 4 plus four chunks over what it held before (a compaction
+// moves at most live / 8): no second copy of the tree, as the old copying compaction made.
+TEST(IkdTree, PoolFootprintFollowsLiveNodesOverALongDrive) {
+  for (RebuildMode mode : {RebuildMode::kParallel, RebuildMode::kInline}) {
+    IkdTree tree(Mode(mode));
+    StreetDrive drive;
+    constexpr std::size_t kChunk = IkdNodePool::kChunkSize;
+    double worst_held = 0.0;
+    double worst_peak = 0.0;
+    for (int step = 0; step < 500; ++step, drive.x += 0.5F) {
+      const auto scan = drive.Scan(3000);
+      for (int op = 0; op < 2; ++op) {
+        const IkdTree::PoolStats before = tree.Pool();
+        tree.ResetPoolPeak();
+        if (op == 0) {
+          tree.InsertDownsampled(scan.data(), scan.size(), 0.25F);
+        } else {
+          tree.DeleteBox(drive.Behind());
+        }
+        if (step % 5 == 4) tree.Sync();
+        const IkdTree::PoolStats after = tree.Pool();
+        const double live = static_cast<double>(std::max(before.live_nodes, after.live_nodes));
+        // A compaction waits for a parallel rebuild to be swapped in, so how far free slots run
+        // ahead there depends on the worker's timing: a looser bound for that mode.
+        const double factor = mode == RebuildMode::kInline ? 1.3 : 1.5;
+        const double held_bound = static_cast<double>(after.live_nodes) * factor + 2.0 * kChunk;
+        const double peak_bound = static_cast<double>(before.held_nodes) + live / 4 + 4.0 * kChunk;
+        if (step < 20) continue;  // the map is still a few chunks: chunk granularity dominates
+        if (step % 5 == 4) {  // synced: nothing held back by a parallel rebuild in flight
+          worst_held = std::max(worst_held, static_cast<double>(after.held_nodes) / held_bound);
+          EXPECT_LE(static_cast<double>(after.held_nodes), held_bound) << "step " << step;
+        }
+        worst_peak = std::max(worst_peak, static_cast<double>(after.peak_held_nodes) / peak_bound);
+        EXPECT_LE(static_cast<double>(after.peak_held_nodes), peak_bound) << "step " << step;
+      }
+    }
+    std::printf("[ info ] mode %d: %zu valid, %zu live nodes, %zu held; worst held/bound %.2f, "
+                "peak/bound %.2f; %llu compactions\n",
+                static_cast<int>(mode), tree.ValidSize(), tree.Pool().live_nodes,
+                tree.Pool().held_nodes, worst_held, worst_peak,
+                static_cast<unsigned long long>(tree.Counters().compactions));
+    EXPECT_GT(tree.Counters().compactions, 5U) << "the drive must exercise compaction";
+    EXPECT_GT(tree.ValidSize(), 20000U);
+    EXPECT_TRUE(tree.CheckInvariants());
+  }
+}
+
+// The same drive against brute force: prunes and evacuations move nodes and break blocks, never
+// results; the invariants (blocks, escapes, boxes, counts) hold after every compaction.
+TEST(IkdTree, CompactionKeepsResultsAndInvariants) {
+  IkdTree tree(Mode(RebuildMode::kInline));
+  BruteForceMap brute;
+  StreetDrive drive;
+  std::vector<Neighbor> got;
+  std::vector<Neighbor> want;
+  std::uint64_t compactions = 0;
+  for (int step = 0; step < 150; ++step, drive.x += 0.5F) {
+    const auto scan = drive.Scan(400);
+    tree.InsertDownsampled(scan.data(), scan.size(), 0.5F);
+    brute.InsertDownsampled(scan.data(), scan.size(), 0.5F);
+    ASSERT_EQ(tree.DeleteBox(drive.Behind()), brute.DeleteBox(drive.Behind()));
+    for (int i = 0; i < 3; ++i) {
+      const MapPoint q = scan[rng_index(drive.rng, scan.size())];
+      tree.Knn(q, 5, 1.0F, got);
+      brute.Knn(q, 5, 1.0F, want);
+      ASSERT_TRUE(testing::SameNeighbors(got, want)) << "step " << step;
+    }
+    if (tree.Counters().compactions != compactions) {
+      compactions = tree.Counters().compactions;
+      ASSERT_TRUE(tree.CheckInvariants()) << "after compaction " << compactions;
+    }
+  }
+  EXPECT_GT(compactions, 2U);
+  EXPECT_EQ(tree.ValidSize(), brute.ValidSize());
+}
+
+// Everything deleted: every chunk goes back (nothing kept "for later").
+TEST(IkdTree, AnEmptiedTreeHoldsNoChunk) {
+  for (RebuildMode mode : {RebuildMode::kParallel, RebuildMode::kInline}) {
+    IkdTree tree(Mode(mode));
+    Rng rng(12);
+    const auto pts = testing::UniformCloud(rng, 30000, 5.0F);
+    tree.Insert(pts.data(), pts.size());
+    for (int i = 0; i < 50; ++i) {
+      const auto more = testing::UniformCloud(rng, 200, 5.0F);
+      tree.Insert(more.data(), more.size());
+    }
+    tree.DeleteBox({{-6, -6, -6}, {6, 6, 6}});
+    tree.Sync();
+    EXPECT_EQ(tree.ValidSize(), 0U);
+    EXPECT_EQ(tree.Pool().live_nodes, 0U) << "mode " << static_cast<int>(mode);
+    EXPECT_EQ(tree.Pool().held_nodes, 0U) << "mode " << static_cast<int>(mode);
   }
 }
 

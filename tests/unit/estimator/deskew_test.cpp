@@ -170,6 +170,14 @@ TEST(Deskew, MatchesTheDirectFormulaOnEveryAxis) {
     ASSERT_GT((raw - expected).norm(), 1e-2) << "point " << i;  // the motion moves every point
   }
   EXPECT_LT(worst, 2e-6);  // float rounding of coordinates of a few metres
+  // Consecutive points go through the SSE2 pair path where it exists; a point alone through the
+  // scalar one: the two must agree bit for bit (knot boundaries fall inside and between pairs).
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    Scan alone;
+    alone.start_time = scan.start_time;
+    alone.points = {scan.points[i]};
+    ASSERT_EQ(DeskewScan(alone, end, knots, state).front(), deskewed[i]) << "point " << i;
+  }
 }
 
 TEST(Deskew, SelectedPointsMatchTheirCopyAsAScan) {

@@ -129,16 +129,37 @@ P3 CrossP(const P3& u, const P3& v) {
           _mm_sub_pd(_mm_mul_pd(u.x, v.y), _mm_mul_pd(u.y, v.x))};
 }
 
+// A 3×3 matrix with every entry broadcast to both lanes (row-major), built once per knot.
+struct SplatMatrix {
+  __m128d e[9];
+  explicit SplatMatrix(const Eigen::Matrix3d& m) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) e[3 * r + c] = _mm_set1_pd(m(r, c));
+    }
+  }
+};
+
 // MulAdd's order per lane: rows 0 and 1 left to right, row 2 as m20·x + (m21·y + m22·z).
-P3 MulAddP(const Eigen::Matrix3d& m, const P3& v, const P3& o) {
-  const auto e = [&m](int r, int c) { return _mm_set1_pd(m(r, c)); };
-  const __m128d x = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(e(0, 0), v.x), _mm_mul_pd(e(0, 1), v.y)), _mm_mul_pd(e(0, 2), v.z)), o.x);
-  const __m128d y = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(e(1, 0), v.x), _mm_mul_pd(e(1, 1), v.y)), _mm_mul_pd(e(1, 2), v.z)), o.y);
-  const __m128d z = _mm_add_pd(_mm_add_pd(_mm_mul_pd(e(2, 0), v.x), _mm_add_pd(_mm_mul_pd(e(2, 1), v.y), _mm_mul_pd(e(2, 2), v.z))), o.z);
+P3 MulAddP(const SplatMatrix& m, const P3& v, const P3& o) {
+  const __m128d* e = m.e;
+  const __m128d x = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(e[0], v.x), _mm_mul_pd(e[1], v.y)), _mm_mul_pd(e[2], v.z)), o.x);
+  const __m128d y = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(e[3], v.x), _mm_mul_pd(e[4], v.y)), _mm_mul_pd(e[5], v.z)), o.y);
+  const __m128d z = _mm_add_pd(_mm_add_pd(_mm_mul_pd(e[6], v.x), _mm_add_pd(_mm_mul_pd(e[7], v.y), _mm_mul_pd(e[8], v.z))), o.z);
   return {x, y, z};
 }
 
 P3 Splat(const D3& v) { return {_mm_set1_pd(v.x), _mm_set1_pd(v.y), _mm_set1_pd(v.z)}; }
+
+// One knot's terms broadcast to both lanes (rebuilt when the points move on to the next knot).
+struct SplatKnot {
+  SplatMatrix m;
+  P3 c;
+  P3 v;
+  P3 a;
+  P3 omega;
+  explicit SplatKnot(const EndFrameKnot& k)
+      : m(k.m), c(Splat(ToD3(k.c))), v(Splat(ToD3(k.v))), a(Splat(ToD3(k.a))), omega(Splat(ToD3(k.omega))) {}
+};
 
 // 1 − t2/d·rest, as the scalar series writes each step.
 __m128d SeriesStep(__m128d t2, double d, __m128d rest) {
@@ -147,36 +168,33 @@ __m128d SeriesStep(__m128d t2, double d, __m128d rest) {
 
 // Deskews two points of the same knot with times τ0, τ1 after it; false (nothing written) when a
 // lane's rotation is not below 0.1 rad, which the scalar path handles with sin and cos.
-bool DeskewPair(const EndFrameKnot& k, const Eigen::Matrix3d& r_li, const D3& p_li, const Point& p0, const Point& p1,
+bool DeskewPair(const SplatKnot& k, const SplatMatrix& r_li, const P3& p_li, const Point& p0, const Point& p1,
                 double tau0, double tau1, Eigen::Vector3f* o0, Eigen::Vector3f* o1) {
   const __m128d tau = _mm_set_pd(tau1, tau0);  // lane 0: point 0
-  const P3 phi{_mm_mul_pd(_mm_set1_pd(k.omega.x()), tau), _mm_mul_pd(_mm_set1_pd(k.omega.y()), tau),
-               _mm_mul_pd(_mm_set1_pd(k.omega.z()), tau)};
+  const P3 phi{_mm_mul_pd(k.omega.x, tau), _mm_mul_pd(k.omega.y, tau), _mm_mul_pd(k.omega.z, tau)};
   const __m128d t2 = _mm_add_pd(_mm_add_pd(_mm_mul_pd(phi.x, phi.x), _mm_mul_pd(phi.y, phi.y)), _mm_mul_pd(phi.z, phi.z));
   if (_mm_movemask_pd(_mm_cmplt_pd(t2, _mm_set1_pd(1e-2))) != 3) return false;
   const __m128d one = _mm_set1_pd(1.0);
   const __m128d a = SeriesStep(t2, 6.0, SeriesStep(t2, 20.0, SeriesStep(t2, 42.0, _mm_sub_pd(one, _mm_div_pd(t2, _mm_set1_pd(72.0))))));
   const __m128d b = _mm_mul_pd(_mm_set1_pd(0.5), SeriesStep(t2, 12.0, SeriesStep(t2, 30.0, SeriesStep(t2, 56.0,
                                                    _mm_sub_pd(one, _mm_div_pd(t2, _mm_set1_pd(90.0)))))));
-  const auto drift = [&tau](double v, double acc) {
-    return _mm_mul_pd(_mm_add_pd(_mm_set1_pd(v), _mm_mul_pd(_mm_set1_pd(acc), tau)), tau);
-  };
+  const auto drift = [&tau](__m128d v, __m128d acc) { return _mm_mul_pd(_mm_add_pd(v, _mm_mul_pd(acc, tau)), tau); };
   const P3 raw{_mm_set_pd(static_cast<double>(p1.x), static_cast<double>(p0.x)),
                _mm_set_pd(static_cast<double>(p1.y), static_cast<double>(p0.y)),
                _mm_set_pd(static_cast<double>(p1.z), static_cast<double>(p0.z))};
-  const P3 v = MulAddP(r_li, raw, Splat(p_li));
+  const P3 v = MulAddP(r_li, raw, p_li);
   const P3 c = CrossP(phi, v);
   const P3 cc = CrossP(phi, c);
   const P3 rotated{_mm_add_pd(_mm_add_pd(v.x, _mm_mul_pd(a, c.x)), _mm_mul_pd(b, cc.x)),
                    _mm_add_pd(_mm_add_pd(v.y, _mm_mul_pd(a, c.y)), _mm_mul_pd(b, cc.y)),
                    _mm_add_pd(_mm_add_pd(v.z, _mm_mul_pd(a, c.z)), _mm_mul_pd(b, cc.z))};
-  const P3 end = MulAddP(k.m, rotated, Splat(ToD3(k.c)));
+  const P3 end = MulAddP(k.m, rotated, k.c);
   alignas(16) double x[2];
   alignas(16) double y[2];
   alignas(16) double z[2];
-  _mm_store_pd(x, _mm_add_pd(end.x, drift(k.v.x(), k.a.x())));
-  _mm_store_pd(y, _mm_add_pd(end.y, drift(k.v.y(), k.a.y())));
-  _mm_store_pd(z, _mm_add_pd(end.z, drift(k.v.z(), k.a.z())));
+  _mm_store_pd(x, _mm_add_pd(end.x, drift(k.v.x, k.a.x)));
+  _mm_store_pd(y, _mm_add_pd(end.y, drift(k.v.y, k.a.y)));
+  _mm_store_pd(z, _mm_add_pd(end.z, drift(k.v.z, k.a.z)));
   *o0 = Eigen::Vector3f(static_cast<float>(x[0]), static_cast<float>(y[0]), static_cast<float>(z[0]));
   *o1 = Eigen::Vector3f(static_cast<float>(x[1]), static_cast<float>(y[1]), static_cast<float>(z[1]));
   return true;
@@ -209,6 +227,12 @@ void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time,
   bool have_last = false;
   ExpRotation rotation;
   D3 drift{0.0, 0.0, 0.0};
+#if defined(__SSE2__)
+  const SplatMatrix r_li_splat(r_li);
+  const P3 p_li_splat = Splat(p_li);
+  std::size_t splat_index = 0;
+  SplatKnot splat(end_knots[0]);
+#endif
   for (std::size_t i = 0; i < count; ++i) {
     const Point& pt = point_at(i);
     const TimeNs t = PointTime(start_time, pt);
@@ -220,8 +244,12 @@ void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time,
       const TimeNs t_next = PointTime(start_time, next);
       if (!KnotCovers(end_knots, hint, t)) hint = KnotIndex(end_knots, t);
       const EndFrameKnot& k = end_knots[hint];
-      if (KnotCovers(end_knots, hint, t_next) &&
-          DeskewPair(k, r_li, p_li, pt, next, NsToSeconds(t - k.t), NsToSeconds(t_next - k.t), &(*out)[i], &(*out)[i + 1])) {
+      if (splat_index != hint) {
+        splat = SplatKnot(k);
+        splat_index = hint;
+      }
+      if (KnotCovers(end_knots, hint, t_next) && DeskewPair(splat, r_li_splat, p_li_splat, pt, next, NsToSeconds(t - k.t),
+                                                            NsToSeconds(t_next - k.t), &(*out)[i], &(*out)[i + 1])) {
         ++i;
         have_last = false;  // `hint` may have moved on from the scalar path's cached time
         continue;

@@ -321,6 +321,9 @@ void IkdTree::PollRebuild(bool wait) {
   }
   AttachSubtree(path, link, fresh);
   ++counters_.rebuilds_parallel;
+  // Compactions wait while a job is in flight; with big scans one nearly always is by the end of
+  // an operation, so the window is here, before the operation can spawn the next.
+  MaybeCompact();
 }
 
 void IkdTree::MaybeRebalance() {

@@ -29,7 +29,11 @@ void IkdTree::MaybeCompact() {
     if (root_ != kNilNode) root_ = RelocateRec(root_);
     pool_.EndEvacuation();  // a victim still live would simply be kept (CheckInvariants: none)
   }
-  next_compaction_free_ = pool_.FreeCount() + std::max<std::size_t>(live / 64, IkdNodePool::kChunkSize);
+  // A compaction that ran out of budget above the trigger level goes on at the next chance;
+  // otherwise the next one waits for more free slots (bounding the moves per freed node).
+  const std::size_t left = pool_.FreeCount();
+  next_compaction_free_ =
+      left > live / kCompactDivisor ? 0 : left + std::max<std::size_t>(live / 64, IkdNodePool::kChunkSize);
   ++counters_.compactions;
 }
 

@@ -205,6 +205,16 @@ void DeleteOutsideCube(PointMap& map, const MapPoint& c, float half) {
   map.DeleteBox({{-far, std::nextafter(hi.y, far), -far}, {far, far, far}});
 }
 
+// The ikd-Tree's node slots held per live node at the end (free-listed slots waiting for a
+// compaction): what separates bytes_per_stored from the node size.
+void CountPool(const PointMap& map, benchmark::State& state) {
+  const auto* ikd = dynamic_cast<const IkdTree*>(&map);
+  if (ikd == nullptr) return;
+  const IkdTree::PoolStats pool = ikd->Pool();
+  state.counters["held_per_live"] = static_cast<double>(pool.held_nodes) / static_cast<double>(pool.live_nodes);
+  state.counters["other_bytes"] = static_cast<double>(map.MemoryUsage() - pool.held_nodes * sizeof(IkdNode));
+}
+
 void RunLio(benchmark::State& state, const ScanList& raw, int kind) {
   if (raw.empty()) {
     state.SkipWithError("no scans");
@@ -242,6 +252,7 @@ void RunLio(benchmark::State& state, const ScanList& raw, int kind) {
     points = map->ValidSize();
     stored = map->StoredSize();
     bytes = map->MemoryUsage();
+    CountPool(*map, state);
   }
   state.counters["stored"] = static_cast<double>(stored);
   state.counters["bytes_per_stored"] = static_cast<double>(bytes) / static_cast<double>(stored);

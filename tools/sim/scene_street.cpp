@@ -2,7 +2,11 @@
 // intersections), lined with buildings of random footprints and heights, lamp poles, trees and
 // parked cars; the route drives the loop's centre line at vehicle scale. "long_street": the same
 // streets around a 4 km × 3 km block (a 14 km loop: 20 minutes at vehicle speed never come back
-// to the start, so the local map cube moves and bounds the map).
+// to the start, so the local map cube moves and bounds the map). "long_avenue": the same street
+// dead straight for 16 km (one side of a 16 km × 600 m block): 20 minutes at vehicle speed
+// (14.4 km) never reach its end, and what the moving cube holds is statistically the same all
+// the way (no corners, where the cube holds two streets), so memory over a long drive measures
+// the engine, not the route.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -89,6 +93,10 @@ std::unique_ptr<Scene> MakeStreetScene(std::uint64_t seed) {
 
 std::unique_ptr<Scene> MakeLongStreetScene(std::uint64_t seed) {
   return MakeBlockLoopScene("long_street", seed, {{0.0, 0.0}, {4000.0, 0.0}, {4000.0, 3000.0}, {0.0, 3000.0}});
+}
+
+std::unique_ptr<Scene> MakeLongAvenueScene(std::uint64_t seed) {
+  return MakeBlockLoopScene("long_avenue", seed, {{0.0, 0.0}, {16000.0, 0.0}, {16000.0, 600.0}, {0.0, 600.0}});
 }
 
 }  // namespace sextant::sim

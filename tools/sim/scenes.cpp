@@ -3,7 +3,8 @@
 namespace sextant::sim {
 
 std::vector<std::string> SceneNames() {
-  return {"office", "corridor", "tunnel", "street", "field", "forest", "long_corridor", "long_street"};
+  return {"office", "corridor", "tunnel", "street", "field", "forest", "long_corridor", "long_street",
+          "long_avenue"};
 }
 
 Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t seed) {
@@ -15,6 +16,7 @@ Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t se
   if (name == "forest") return MakeForestScene(seed);
   if (name == "long_corridor") return MakeLongCorridorScene(seed);
   if (name == "long_street") return MakeLongStreetScene(seed);
+  if (name == "long_avenue") return MakeLongAvenueScene(seed);
   std::string names;
   for (const auto& n : SceneNames()) names += (names.empty() ? "" : ", ") + n;
   return Status(StatusCode::kInvalidArgument,

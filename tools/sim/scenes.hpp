@@ -13,8 +13,8 @@
 
 namespace sextant::sim {
 
-/// "office" (default), "corridor", "tunnel", "street", "field", "forest", "long_corridor" or
-/// "long_street", finalized.
+/// "office" (default), "corridor", "tunnel", "street", "field", "forest", "long_corridor",
+/// "long_street" or "long_avenue", finalized.
 /// kInvalidArgument (listing the names) for anything else.
 Result<std::unique_ptr<Scene>> MakeScene(std::string_view name, std::uint64_t seed);
 
@@ -30,5 +30,6 @@ std::unique_ptr<Scene> MakeFieldScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeForestScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeLongCorridorScene(std::uint64_t seed);
 std::unique_ptr<Scene> MakeLongStreetScene(std::uint64_t seed);
+std::unique_ptr<Scene> MakeLongAvenueScene(std::uint64_t seed);
 
 }  // namespace sextant::sim

@@ -84,7 +84,9 @@ Result<MotionProfile> MakeMotionProfile(std::string_view name, const SceneRoute&
   MotionProfile p;
   p.name = std::string(name);
   SimRandom random(DeriveSeed(seed, 0x3071));
-  p.start_arc_length = random.Uniform(0.0, RoutePath(route).length());
+  const double lap = RoutePath(route).length();
+  // Exactly the plain draw for a start anywhere (x 1 + 0): the other scenes' sequences stay.
+  p.start_arc_length = route.start_from * lap + random.Uniform(0.0, lap) * (route.start_to - route.start_from);
   const double headroom = route.ceiling_height;
   if (name == "static") {
     p.height = std::min(1.3, 0.6 * headroom);

@@ -34,6 +34,10 @@ struct SceneRoute {
   double ceiling_height = 2.8;
   /// The ground under the path; flat z = 0 unless the scene has a terrain.
   Terrain ground;
+  /// Where on the lap a motion may start, as fractions of its length: [start_from, start_to]
+  /// (the start is drawn uniformly in it; 0 and 1: anywhere).
+  double start_from = 0.0;
+  double start_to = 1.0;  ///< see start_from
 };
 
 /// A scene: solids, their acceleration grid and the route. Build it with Add(), then Finalize();

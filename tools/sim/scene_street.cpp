@@ -3,8 +3,8 @@
 // parked cars; the route drives the loop's centre line at vehicle scale. "long_street": the same
 // streets around a 4 km × 3 km block (a 14 km loop: 20 minutes at vehicle speed never come back
 // to the start, so the local map cube moves and bounds the map). "long_avenue": the same street
-// dead straight for 16 km (one side of a 16 km × 600 m block): 20 minutes at vehicle speed
-// (14.4 km) never reach its end, and what the moving cube holds is statistically the same all
+// dead straight for 16 km (one side of a 16 km × 600 m block): motions start near its beginning,
+// so 20 minutes at vehicle speed (12 km) never reach its end, and what the moving cube holds is statistically the same all
 // the way (no corners, where the cube holds two streets), so memory over a long drive measures
 // the engine, not the route.
 #include <algorithm>
@@ -96,7 +96,13 @@ std::unique_ptr<Scene> MakeLongStreetScene(std::uint64_t seed) {
 }
 
 std::unique_ptr<Scene> MakeLongAvenueScene(std::uint64_t seed) {
-  return MakeBlockLoopScene("long_avenue", seed, {{0.0, 0.0}, {16000.0, 0.0}, {16000.0, 600.0}, {0.0, 600.0}});
+  std::unique_ptr<Scene> scene =
+      MakeBlockLoopScene("long_avenue", seed, {{0.0, 0.0}, {16000.0, 0.0}, {16000.0, 600.0}, {0.0, 600.0}});
+  // Starts 0.17-2 km into the first 16 km side (of a 33.2 km lap): 20 minutes of driving end
+  // before its far corner.
+  scene->route().start_from = 0.005;
+  scene->route().start_to = 0.06;
+  return scene;
 }
 
 }  // namespace sextant::sim

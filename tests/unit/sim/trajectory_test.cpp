@@ -103,6 +103,26 @@ TEST(SimTrajectory, VehicleDrivesAtTenMetresPerSecondOnTheStreet) {
   EXPECT_GT((tr.At(30.0).position - tr.At(0.0).position).norm(), 100.0);
 }
 
+// long_avenue is for memory over long straight drives: whatever the seed, 20 minutes of driving
+// stay on its first 16 km side (y = 0), heading +x, and end before its far corner.
+TEST(SimTrajectory, LongAvenueDrivesTwentyMinutesStraight) {
+  auto scene = MakeScene("long_avenue", 1);
+  ASSERT_TRUE(scene.has_value());
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Trajectory tr = Make("vehicle", **scene, 1200.0, seed);
+    double previous_x = -1.0;
+    for (double t = 0.0; t <= 1200.0; t += 10.0) {
+      const Eigen::Vector3d p = tr.At(t).position;
+      ASSERT_NEAR(p.y(), 0.0, 3.0) << "seed " << seed << " t=" << t;
+      ASSERT_GT(p.x(), 100.0) << "seed " << seed << " t=" << t;
+      ASSERT_LT(p.x(), 15900.0) << "seed " << seed << " t=" << t;
+      ASSERT_GE(p.x(), previous_x) << "seed " << seed << " t=" << t;
+      previous_x = p.x();
+    }
+    EXPECT_GT(previous_x - tr.At(0.0).position.x(), 10000.0) << "seed " << seed;
+  }
+}
+
 // Every motion in every scene: never inside a solid, at least 15 cm from any surface around.
 TEST(SimTrajectory, EveryMotionStaysInFreeSpace) {
   std::vector<Eigen::Vector3d> directions;

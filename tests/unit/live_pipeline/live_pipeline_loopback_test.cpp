@@ -50,14 +50,20 @@ void SendSamples(UdpSender* sender, std::uint16_t port, int first, int count) {
   }
 }
 
+// One loopback UDP source on `port` (0: the kernel picks one).
+LiveUdpSource LoopbackSource(std::uint16_t port, bool imu_records) {
+  LiveUdpSource u;
+  u.bind_address = "127.0.0.1";
+  u.port = port;
+  u.imu_records = imu_records;
+  return u;
+}
+
 TEST(LivePipelineLoopback, ImuRecordsSilenceAndRecording) {
   const std::string rec = (std::filesystem::temp_directory_path() /
                            ("sextant_live_" + std::to_string(::getpid()) + ".pcap")).string();
   LivePipelineOptions o;
-  LiveUdpSource u;
-  u.bind_address = "127.0.0.1";
-  u.port = 0;
-  u.imu_records = true;
+  LiveUdpSource u = LoopbackSource(0, true);
   u.receive_buffer_bytes = 1 << 20;
   o.udp.push_back(u);
   o.imu_timeout_ns = 250 * kNanosecondsPerMillisecond;  // well above a loaded sender's stalls
@@ -116,10 +122,7 @@ TEST(LivePipelineLoopback, ImuRecordsSilenceAndRecording) {
 
 TEST(LivePipelineLoopback, PortInUseFailsAtStart) {
   LivePipelineOptions o;
-  LiveUdpSource u;
-  u.bind_address = "127.0.0.1";
-  u.port = 0;
-  o.udp.push_back(u);
+  o.udp.push_back(LoopbackSource(0, false));
   Result<std::unique_ptr<LivePipeline>> first = LivePipeline::Start(o);
   ASSERT_TRUE(first);
   o.udp[0].port = (*first)->local_ports().at(0);
@@ -137,11 +140,7 @@ TEST(LivePipelineLoopback, SensorDataOnARecordPortIsRefused) {
     for (const bool imu_records : {false, true}) {
       if (port == kRecordingImuPort && imu_records) continue;  // allowed: binds, checked below
       LivePipelineOptions o;
-      LiveUdpSource u;
-      u.bind_address = "127.0.0.1";
-      u.port = port;
-      u.imu_records = imu_records;
-      o.udp.push_back(u);
+      o.udp.push_back(LoopbackSource(port, imu_records));
       Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(o);
       ASSERT_FALSE(p) << port;
       EXPECT_EQ(p.status().code(), StatusCode::kInvalidArgument);
@@ -153,11 +152,7 @@ TEST(LivePipelineLoopback, SensorDataOnARecordPortIsRefused) {
     }
   }
   LivePipelineOptions imu;
-  LiveUdpSource u;
-  u.bind_address = "127.0.0.1";
-  u.port = kRecordingImuPort;
-  u.imu_records = true;
-  imu.udp.push_back(u);
+  imu.udp.push_back(LoopbackSource(kRecordingImuPort, true));
   imu.logger = Logger::Silent();
   Result<std::unique_ptr<LivePipeline>> p = LivePipeline::Start(imu);
   // The port may be taken by another process; anything but the record-port refusal is fine.

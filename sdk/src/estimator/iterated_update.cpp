@@ -25,20 +25,22 @@ StateVector InverseIterateJacobianTimes(const StateVector& delta, const StateVec
 // The columns of H with a non-zero entry: point-to-plane rows touch only the pose (and
 // extrinsic) blocks, so the products below skip the rest.
 std::vector<Eigen::Index> ActiveColumns(const MeasurementBatch& batch) {
+  std::array<bool, static_cast<std::size_t>(kDof)> nonzero{};
+  const double* h = batch.h.data();
+  for (Eigen::Index j = 0; j < batch.h.rows(); ++j, h += kDof) {
+    for (std::size_t c = 0; c < nonzero.size(); ++c) nonzero[c] = nonzero[c] || h[c] != 0.0;
+  }
   std::vector<Eigen::Index> active;
-  const Eigen::Index rows = batch.h.rows();
-  for (Eigen::Index c = 0; c < kDof; ++c) {
-    const double* col = batch.h.col(c).data();
-    const double* end = col + rows;
-    if (std::find_if(col, end, [](double v) { return v != 0.0; }) != end) active.push_back(c);
+  for (std::size_t c = 0; c < nonzero.size(); ++c) {
+    if (nonzero[c]) active.push_back(static_cast<Eigen::Index>(c));
   }
   return active;
 }
 
-// Active columns gathered for Information: raw pointers into H and a local lower triangle.
+// Active columns gathered for Information: their indices in a row of H and a local lower triangle.
 struct Accumulator {
   static constexpr auto kSide = static_cast<std::size_t>(kDof);
-  std::array<const double*, kSide> cols{};
+  std::array<std::size_t, kSide> cols{};
   std::array<double, kSide * kSide> lower{};  // (a, b), b <= a, at a * kSide + b
   std::array<double, kSide> rhs{};
 };
@@ -50,9 +52,10 @@ void Accumulate(const MeasurementBatch& batch, double default_variance, std::siz
   const bool per_row = batch.variance.size() == batch.z.size();
   const double* z = batch.z.data();
   std::array<double, Accumulator::kSide> row{};
-  for (Eigen::Index j = 0; j < batch.z.size(); ++j) {
+  const double* h = batch.h.data();
+  for (Eigen::Index j = 0; j < batch.z.size(); ++j, h += kDof) {
     const double w = 1.0 / (per_row ? batch.variance(j) : default_variance);
-    for (std::size_t i = 0; i < n; ++i) row[i] = acc->cols[i][j];
+    for (std::size_t i = 0; i < n; ++i) row[i] = h[acc->cols[i]];
     for (std::size_t a = 0; a < n; ++a) {
       const double wa = w * row[a];
       double* out = &acc->lower[a * Accumulator::kSide];
@@ -73,7 +76,7 @@ void Information(const MeasurementBatch& batch, double default_variance, StateMa
   const std::vector<Eigen::Index> active = ActiveColumns(batch);
   const std::size_t n = active.size();
   Accumulator acc;
-  for (std::size_t i = 0; i < n; ++i) acc.cols[i] = batch.h.col(active[i]).data();
+  for (std::size_t i = 0; i < n; ++i) acc.cols[i] = static_cast<std::size_t>(active[i]);
   if (n == 6) {
     Accumulate<6>(batch, default_variance, n, &acc);
   } else if (n == 12) {

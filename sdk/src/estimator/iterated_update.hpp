@@ -15,10 +15,11 @@
 
 namespace sextant::estimator {
 
-/// Stacked measurements at one iterate: residuals z (m) and Jacobian H (m×24).
+/// Stacked measurements at one iterate: residuals z (m) and Jacobian H (m×24). H is row-major: the
+/// matcher writes it a whole row per point, and the update reads it a row at a time.
 struct MeasurementBatch {
   Eigen::VectorXd z;
-  Eigen::Matrix<double, Eigen::Dynamic, kDof> h;
+  Eigen::Matrix<double, Eigen::Dynamic, kDof, Eigen::RowMajor> h;
   /// Per-measurement noise variances R_j (m); empty means all equal to the default variance.
   Eigen::VectorXd variance;
   int stable = 0;  ///< rows whose neighbourhood is a stable plane (stability weighting)

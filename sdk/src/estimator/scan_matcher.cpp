@@ -1,12 +1,13 @@
 #include "estimator/scan_matcher.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <optional>
 
 namespace sextant::estimator {
 namespace {
 
-/// Per-thread scratch space, reused across the points of a chunk.
+/// Per-thread scratch space, reused across the points a thread matches.
 struct Scratch {
   std::vector<map::Neighbor> neighbours;
   std::vector<Eigen::Vector3d> positions;
@@ -100,16 +101,25 @@ MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
   std::vector<std::optional<PlaneResidual>> results(points_.size());
   const std::size_t wanted = std::min(pool_->size(), static_cast<std::size_t>(std::max(1, options_.threads)));
   const std::size_t threads = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, points_.size() / 64));
-  const std::size_t chunk = (points_.size() + threads - 1) / threads;
   std::vector<Scratch> scratch(threads);
+  // Threads take blocks of points as they get free (a search costs more in some parts of the map
+  // than in others, and halves fixed in advance left one thread waiting). Which thread matches a
+  // point varies from run to run; its result does not: it depends only on the point, the map and
+  // the iterate, and lands in the point's own slot.
+  constexpr std::size_t kBlock = 64;
+  std::atomic<std::size_t> next_block{0};
   auto run = [&](std::size_t t) {
-    const std::size_t end = std::min(points_.size(), (t + 1) * chunk);
-    for (std::size_t i = t * chunk; i < end; ++i) {
-      NearbyMapPoints* nearby = nearby_.empty() ? nullptr : &nearby_[i];
-      results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i], nearby);
+    for (;;) {
+      const std::size_t begin = next_block.fetch_add(kBlock, std::memory_order_relaxed);
+      if (begin >= points_.size()) return;
+      const std::size_t end = std::min(points_.size(), begin + kBlock);
+      for (std::size_t i = begin; i < end; ++i) {
+        NearbyMapPoints* nearby = nearby_.empty() ? nullptr : &nearby_[i];
+        results[i] = MatchPoint(points_[i], map_, iterate, options_, scratch[t], associations_[i], nearby);
+      }
     }
   };
-  pool_->Run(threads, run);  // the calling thread takes the first chunk
+  pool_->Run(threads, run);  // the calling thread is one of them
   for (const Scratch& s : scratch) searches_ += s.searches;
   std::size_t count = 0;
   for (const auto& r : results) {

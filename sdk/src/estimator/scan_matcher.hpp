@@ -1,7 +1,7 @@
 // Point-to-plane matching of a scan against the map at one state iterate: for each point, its
-// nearest map neighbours, a plane fit, the residual gate, and the measurement row. Points are
-// split into contiguous chunks across threads; each point's result lands in its own slot and the
-// batch is assembled in point order, so the result is the same for any thread count.
+// nearest map neighbours, a plane fit, the residual gate, and the measurement row. Threads take
+// blocks of points as they get free; each point's result lands in its own slot and the batch is
+// assembled in point order, so the result is the same for any thread count and timing.
 #pragma once
 
 #include <Eigen/Core>

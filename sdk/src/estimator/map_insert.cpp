@@ -55,16 +55,49 @@ bool CubeHeldBetter(const map::MapPoint& w, const NearbyMapPoints& nearby, float
   return false;
 }
 
+// The hint of a kept point, less what the cube move's box deletes removed since its search.
+NearbyMapPoints CurrentHint(const NearbyMapPoints& nearby, const std::vector<map::Box>& deleted) {
+  if (deleted.empty()) return nearby;
+  NearbyMapPoints h = nearby;
+  h.count = 0;
+  for (std::size_t k = 0; k < nearby.count; ++k) {
+    const map::MapPoint& q = nearby.points[k];
+    if (std::any_of(deleted.begin(), deleted.end(), [&](const map::Box& b) { return map::InBox(b, q); })) continue;
+    h.points[h.count] = q;
+    h.ids[h.count] = nearby.ids[k];
+    ++h.count;
+  }
+  return h;
+}
+
 }  // namespace
 
+void RecordNearby(const map::MapPoint& query, const std::vector<map::Neighbor>& found, std::size_t k,
+                  float max_dist, NearbyMapPoints* out) {
+  out->count = std::min(found.size(), NearbyMapPoints::kCapacity);
+  for (std::size_t i = 0; i < out->count; ++i) {
+    out->points[i] = found[i].p;
+    out->ids[i] = found[i].id;
+  }
+  out->query = query;
+  // Knn admits dist2 <= MaxDist2 and keeps the k least by (dist2, id): an unlisted point sorts after
+  // the last listed one (so its dist2 is >=), or, when fewer than k were found, lies beyond max_dist.
+  const bool cut = found.size() >= k || found.size() > out->count;
+  out->bound2 = cut ? (out->count == 0 ? -1.0F : found[out->count - 1].dist2) : map::MaxDist2(max_dist);
+}
+
 std::size_t DropCoveredPoints(std::vector<map::MapPoint>* world, const std::vector<NearbyMapPoints>& nearby,
-                              float resolution, const std::vector<map::Box>& deleted) {
+                              float resolution, const std::vector<map::Box>& deleted,
+                              std::vector<NearbyMapPoints>* hints) {
+  if (hints != nullptr) hints->clear();
   if (!(resolution > 0.0F) || !std::isfinite(resolution) || nearby.size() != world->size()) return 0;
+  if (hints != nullptr) hints->reserve(world->size());
   std::size_t kept = 0;
   for (std::size_t i = 0; i < world->size(); ++i) {
     const map::MapPoint w = (*world)[i];
     if (map::IsFinite(w) && CubeHeldBetter(w, nearby[i], resolution, deleted)) continue;
     (*world)[kept++] = w;
+    if (hints != nullptr) hints->push_back(CurrentHint(nearby[i], deleted));
   }
   const std::size_t dropped = world->size() - kept;
   world->resize(kept);

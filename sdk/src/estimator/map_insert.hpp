@@ -7,7 +7,6 @@
 // had hit before (more than 0.5 m from every map point for ~60 % of the new cubes).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -35,12 +34,16 @@ std::vector<map::MapPoint> SelectInsertPoints(const std::vector<map::MapPoint>& 
                                               const MapInsertOptions& options, MapInsertCounts* counts);
 
 /// Map points found near one scan point by the update's last nearest-neighbour search of it (the
-/// first ones, nearest first). Plain value.
-struct NearbyMapPoints {
-  static constexpr std::size_t kCapacity = 5;  ///< FAST-LIO's 5 neighbours
-  std::array<map::MapPoint, kCapacity> points{};  ///< the first `count` are valid
-  std::size_t count = 0;                          ///< valid entries
-};
+/// first ones, nearest first, with their ids), where that search was made and the bound of the
+/// points it did not list (map::NearbyHint: the map's insert takes it as a hint). Plain value.
+using NearbyMapPoints = map::NearbyHint;
+
+/// Fills `out` from an exact Knn(query, k, max_dist) answer `found` (sorted by (dist2, id)): its
+/// first NearbyMapPoints::kCapacity entries and the bound of every other map point, the last listed
+/// dist2 when the list is full or cut (the others sort after it), else max_dist² (the search saw
+/// every point within it).
+void RecordNearby(const map::MapPoint& query, const std::vector<map::Neighbor>& found, std::size_t k,
+                  float max_dist, NearbyMapPoints* out);
 
 /// Removes, in place and keeping the order, the points of `world` that the map's downsampling
 /// (PointMap::InsertDownsampled at `resolution`) would drop anyway: those whose cube holds one of
@@ -49,8 +52,11 @@ struct NearbyMapPoints {
 /// the cube, so the map ends up the same point for point, and the ids' order is unchanged. Only
 /// for maps with exactly that rule and no other state touched by a dropped insert (not the iVox,
 /// whose voxels are ranked by last use). Returns how many were removed; `nearby` of another size
-/// than `world` removes nothing.
+/// than `world` removes nothing. With `hints`, it receives the kept points' `nearby` (same order
+/// as the new `world`) without the listed points inside `deleted` (the map no longer holds them):
+/// hints for PointMap::InsertDownsampledHinted; emptied when `nearby` does not fit `world`.
 std::size_t DropCoveredPoints(std::vector<map::MapPoint>* world, const std::vector<NearbyMapPoints>& nearby,
-                              float resolution, const std::vector<map::Box>& deleted);
+                              float resolution, const std::vector<map::Box>& deleted,
+                              std::vector<NearbyMapPoints>* hints = nullptr);
 
 }  // namespace sextant::estimator

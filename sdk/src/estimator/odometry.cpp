@@ -544,11 +544,16 @@ std::uint64_t OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& po
   const std::vector<map::Box> deleted = cube_.Update(state.position);
   for (const map::Box& box : deleted) map_->DeleteBox(box);
   const auto cube = static_cast<float>(config_.filter_size_map);
-  // Points whose cube the map would keep anyway cost it a cube search each: drop them here.
-  const std::size_t skipped = estimator::DropCoveredPoints(&world, nearby, cube, deleted);
+  // Points whose cube the map would keep anyway cost it a cube search each: drop them here. The
+  // others' last searches tell the map most of their cubes' content (hints: no cube search).
+  std::vector<estimator::NearbyMapPoints> hints;
+  const std::size_t skipped = estimator::DropCoveredPoints(&world, nearby, cube, deleted, &hints);
   const estimator::MapInsertOptions rule{cube, static_cast<float>(config_.map_insert_spacing * config_.filter_size_map)};
-  if (rule.min_spacing > 0.0F) world = estimator::SelectInsertPoints(world, *map_, rule, nullptr);
-  map_->InsertDownsampled(world.data(), world.size(), cube);
+  if (rule.min_spacing > 0.0F) {
+    world = estimator::SelectInsertPoints(world, *map_, rule, nullptr);
+    hints.clear();  // (no longer one per point)
+  }
+  map_->InsertDownsampledHinted(world.data(), world.size(), cube, hints.size() == world.size() ? hints.data() : nullptr);
   return skipped;
 }
 

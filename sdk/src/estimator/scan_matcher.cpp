@@ -28,10 +28,7 @@ void Associate(const Eigen::Vector3d& world, double range, const map::PointMap& 
   const std::size_t window =
       options.stability.enabled ? std::max(k, StabilityWindow(range, options.stability)) : k;
   map.Knn(query, window, options.max_neighbor_distance, scratch.neighbours);
-  if (nearby != nullptr) {
-    nearby->count = std::min(scratch.neighbours.size(), NearbyMapPoints::kCapacity);
-    for (std::size_t i = 0; i < nearby->count; ++i) nearby->points[i] = scratch.neighbours[i].p;
-  }
+  if (nearby != nullptr) RecordNearby(query, scratch.neighbours, window, options.max_neighbor_distance, nearby);
   if (scratch.neighbours.size() < k) return;
   scratch.positions.clear();
   for (std::size_t i = 0; i < k; ++i) {

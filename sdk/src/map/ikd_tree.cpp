@@ -418,7 +418,7 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   if (node.invalid == node.size) return;
   const IkdNode::Relation rel = node.RelationTo(r.box);
   if (!rel.intersects) return;
-  if (!r.use_cube && !r.use_except && rel.inside) {
+  if (!r.use_cube && !r.use_except && !r.use_only && rel.inside) {
     removed += node.size - node.invalid;  // the paper's O(1) sub-tree label
     MarkTreeDeleted(n);
     return;
@@ -426,7 +426,8 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   path_.push_back(n);
   const std::size_t before = removed;  // (no PushDown: a tree-deleted node returned above)
   if ((node.flags & kNodeDeleted) == 0 && InBox(r.box, node.p) &&
-      (!r.use_cube || CubeOf(node.p, r.res) == r.key) && (!r.use_except || node.id() != r.except)) {
+      (!r.use_cube || CubeOf(node.p, r.res) == r.key) && (!r.use_except || node.id() != r.except) &&
+      (!r.use_only || node.id() == r.only)) {
     node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
     ++removed;
   }
@@ -462,17 +463,24 @@ std::size_t IkdTree::DeleteRegion(const Region& r) {
   return removed;
 }
 
-void IkdTree::DownsampleCube(const CubeKey& key, float res, const MapEntry& best) {
-  const Box search = CubeSearchBox(key, res);
+// The cube's stored points come from the hint when it covers the cube, else from a box search.
+// The losers go point by point (by id): the first one's node takes the new point in place when
+// the new point wins (ReplaceEntry), the others are deleted without re-coding boxes.
+void IkdTree::DownsampleCube(const CubeKey& key, float res, const MapEntry& best, const NearbyHint* hint) {
   cube_hits_.clear();
-  if (root_ != kNilNode) BoxRec(root_, search, cube_hits_);
+  if (hint != nullptr) {
+    for (std::size_t k = 0; k < hint->count; ++k) cube_hits_.push_back({hint->points[k], hint->ids[k]});
+  } else if (root_ != kNilNode) {
+    BoxRec(root_, CubeSearchBox(key, res), cube_hits_);
+  }
   MapEntry winner = best;
   bool new_wins = true;
   double wd = CubeCentreDist2(best.p, key, res);
   std::size_t in_cube = 0;
-  for (const MapEntry& h : cube_hits_) {
+  for (std::size_t k = 0; k < cube_hits_.size(); ++k) {
+    const MapEntry h = cube_hits_[k];
     if (!(CubeOf(h.p, res) == key)) continue;
-    ++in_cube;
+    cube_hits_[in_cube++] = h;
     const double d = CubeCentreDist2(h.p, key, res);
     if (d < wd || (d == wd && h.id < winner.id)) {
       wd = d;
@@ -480,22 +488,80 @@ void IkdTree::DownsampleCube(const CubeKey& key, float res, const MapEntry& best
       new_wins = false;
     }
   }
-  if (in_cube > (new_wins ? 0U : 1U)) {
-    Region r;
-    r.box = search;
-    r.key = key;
-    r.res = res;
-    r.except = winner.id;
-    r.use_cube = true;
-    r.use_except = !new_wins;
-    counters_.downsample_replaced += DeleteRegion(r);
+  cube_hits_.resize(in_cube);
+  bool placed = !new_wins;  // the new point has a node (or needs none)
+  for (const MapEntry& h : cube_hits_) {
+    if (h.id == winner.id) continue;
+    if (!placed && ReplaceEntry(h, best)) {
+      placed = true;
+    } else {
+      RemoveEntry(h);
+    }
+    ++counters_.downsample_replaced;
   }
   if (new_wins) {
-    InsertEntry(best);
+    if (!placed) InsertEntry(best);
     ++counters_.inserted;
   } else {
     ++counters_.downsample_dropped;
   }
+}
+
+void IkdTree::RemoveEntry(const MapEntry& e) {
+  Region r;
+  r.box = {e.p, e.p};
+  r.only = e.id;
+  r.use_only = true;
+  r.point_only = true;
+  DeleteRegion(r);
+}
+
+// The valid node holding e (its id at its position), with path_ = its ancestors and itself.
+std::uint32_t IkdTree::FindRec(std::uint32_t n, const MapEntry& e) {
+  if (n == kNilNode) return kNilNode;
+  const IkdNode& node = pool_[n];
+  if (node.invalid == node.size || !node.BoxContains(e.p)) return kNilNode;  // (labelled ones too)
+  path_.push_back(n);
+  if ((node.flags & kNodeDeleted) == 0 && node.id() == e.id) return n;
+  for (const std::uint32_t c : {node.left, node.right}) {
+    const std::uint32_t found = FindRec(c, e);
+    if (found != kNilNode) return found;
+  }
+  path_.pop_back();
+  return kNilNode;
+}
+
+// Gives `old`'s node `fresh`'s point and id: one descent instead of a delete and an insert, and no
+// deleted node left for the alpha-deleted criterion to count. The node no longer splits its
+// children by its own coordinate; nothing relies on that (searches prune by boxes, inserts only
+// need some descent), and the boxes on the path grow to hold the new point. Sizes do not change,
+// so no balance criterion can newly fail. Inside a parallel rebuild's sub-tree it is logged as
+// what it is, a delete of `old` and an insert of `fresh`. False when `old` is not stored.
+bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
+  path_.clear();
+  const std::uint32_t n = FindRec(root_, old);
+  if (n == kNilNode) {
+    path_.clear();
+    return false;
+  }
+  if (JobActive() && recording_ && std::find(path_.begin(), path_.end(), job_root_) != path_.end()) {
+    Region r;
+    r.box = {old.p, old.p};
+    r.only = old.id;
+    r.use_only = true;
+    r.point_only = true;
+    log_.push_back({false, {}, r});
+    log_.push_back({true, fresh, {}});
+  }
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], fresh.p);
+  IkdNode& node = pool_[n];
+  Box b = node.box();
+  ExpandByPoint(b, fresh.p);
+  node.p = fresh.p;
+  node.set_id(fresh.id);
+  node.range = EncodeBox(b, fresh.p);
+  path_.clear();
+  return true;
 }
 
 void IkdTree::Insert(const MapPoint* points, std::size_t count) {
@@ -532,12 +598,25 @@ void IkdTree::Insert(const MapPoint* points, std::size_t count) {
 // Batch form of the paper's per-point algorithm: grouping the batch by cube first gives the same
 // final map (the kept point is the minimum of one total order) with one tree visit per cube.
 void IkdTree::InsertDownsampled(const MapPoint* points, std::size_t count, float resolution) {
+  InsertDownsampledBatch(points, count, resolution, nullptr);
+}
+
+void IkdTree::InsertDownsampledHinted(const MapPoint* points, std::size_t count, float resolution,
+                                      const NearbyHint* hints) {
+  InsertDownsampledBatch(points, count, resolution, hints);
+}
+
+// A cube's hint is the first of its points' (in id order) that covers it: each describes the cube
+// as it was before the batch, and only this cube's own visit changes it.
+void IkdTree::InsertDownsampledBatch(const MapPoint* points, std::size_t count, float resolution,
+                                     const NearbyHint* hints) {
   if (!(resolution > 0.0F) || !std::isfinite(resolution)) {
     Insert(points, count);
     return;
   }
   PollRebuild(false);
   batch_.clear();
+  const PointId first_id = next_id_;
   for (std::size_t i = 0; i < count; ++i) {
     const PointId id = next_id_++;
     if (IsFinite(points[i])) {
@@ -553,15 +632,18 @@ void IkdTree::InsertDownsampled(const MapPoint* points, std::size_t count, float
     std::size_t j = i;
     MapEntry best = batch_[i].e;
     double bd = CubeCentreDist2(best.p, batch_[i].key, resolution);
-    for (++j; j < batch_.size() && batch_[j].key == batch_[i].key; ++j) {
+    const NearbyHint* hint = nullptr;
+    for (; j < batch_.size() && batch_[j].key == batch_[i].key; ++j) {
       const double d = CubeCentreDist2(batch_[j].e.p, batch_[i].key, resolution);
       if (d < bd) {  // equal distance: the earlier (smaller id) point stays
         bd = d;
         best = batch_[j].e;
       }
+      const NearbyHint* h = hints == nullptr ? nullptr : &hints[batch_[j].e.id - first_id];
+      if (hint == nullptr && h != nullptr && HintCoversCube(*h, batch_[i].key, resolution)) hint = h;
     }
     counters_.downsample_dropped += j - i - 1;
-    DownsampleCube(batch_[i].key, resolution, best);
+    DownsampleCube(batch_[i].key, resolution, best, hint);
     i = j;
   }
   // A scan-sized batch (48 B per point) must not stay resident between scans: one allocation per

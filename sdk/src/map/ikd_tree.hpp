@@ -26,6 +26,9 @@ class IkdTree final : public PointMap {
 
   void Insert(const MapPoint* points, std::size_t count) override;
   void InsertDownsampled(const MapPoint* points, std::size_t count, float resolution) override;
+  /// Cubes a hint covers are not searched: their stored points are the hint's.
+  void InsertDownsampledHinted(const MapPoint* points, std::size_t count, float resolution,
+                               const NearbyHint* hints) override;
   std::size_t DeleteBox(const Box& box) override;
   std::size_t DeletePoints(const MapPoint* points, std::size_t count) override;
   void Knn(const MapPoint& query, std::size_t k, float max_dist,
@@ -55,14 +58,17 @@ class IkdTree final : public PointMap {
   void ResetPoolPeak() { pool_.ResetPeak(); }
 
  private:
-  /// A deletion predicate: inside `box`, and optionally in cube `key` and not point `except`.
+  /// A deletion predicate: inside `box`, and optionally in cube `key`, not point `except`, only
+  /// point `only`.
   struct Region {
     Box box;
     CubeKey key;
     float res = 0.0F;
     PointId except = 0;
+    PointId only = 0;
     bool use_cube = false;
     bool use_except = false;
+    bool use_only = false;
     bool point_only = false;  // a point-wise delete (DeletePoints): boxes are not re-coded
   };
   /// One modification, recorded while a parallel rebuild runs, replayed onto its result.
@@ -86,7 +92,12 @@ class IkdTree final : public PointMap {
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);
   std::size_t DeleteRegion(const Region& r);
-  void DownsampleCube(const CubeKey& key, float res, const MapEntry& best);
+  void DownsampleCube(const CubeKey& key, float res, const MapEntry& best, const NearbyHint* hint);
+  void InsertDownsampledBatch(const MapPoint* points, std::size_t count, float resolution,
+                              const NearbyHint* hints);
+  void RemoveEntry(const MapEntry& e);
+  bool ReplaceEntry(const MapEntry& old, const MapEntry& fresh);
+  std::uint32_t FindRec(std::uint32_t n, const MapEntry& e);
 
   // Recursions.
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);

@@ -87,6 +87,27 @@ inline Box CubeSearchBox(const CubeKey& c, float res) {
   return {{lo(c.x), lo(c.y), lo(c.z)}, {hi(c.x), hi(c.y), hi(c.z)}};
 }
 
+/// Whether `hint` lists every valid map point of cube `c`: the cube's farthest corner is nearer its
+/// query than the bound of the unlisted points, with margins for float rounding (Dist2 in float is
+/// within 1e-6 of the exact distance relative; CubeOf's double division may put a point a hair
+/// outside the cube's exact faces). Conservative: a false answer only costs a search.
+inline bool HintCoversCube(const NearbyHint& hint, const CubeKey& c, float res) {
+  if (!(hint.bound2 > 0.0F)) return false;
+  const double r = static_cast<double>(res);
+  const double q[3] = {static_cast<double>(hint.query.x), static_cast<double>(hint.query.y),
+                       static_cast<double>(hint.query.z)};
+  const std::int64_t key[3] = {c.x, c.y, c.z};
+  double far2 = 0.0;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const double lo = static_cast<double>(key[a]) * r;
+    const double hi = lo + r;
+    const double eps = 1e-9 * (std::fabs(lo) + r);
+    const double d = std::max(q[a] - (lo - eps), (hi + eps) - q[a]);
+    far2 += d * d;
+  }
+  return far2 * (1.0 + 1e-5) + 1e-20 < static_cast<double>(hint.bound2);
+}
+
 /// max_dist squared; a negative or NaN max_dist admits nothing.
 inline float MaxDist2(float max_dist) {
   return max_dist >= 0.0F ? max_dist * max_dist : -1.0F;

@@ -2,6 +2,7 @@
 // Engine-internal: not a public header.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,6 +38,19 @@ struct Neighbor {
 struct Box {
   MapPoint min;  ///< lower corner
   MapPoint max;  ///< upper corner
+};
+
+/// What an exact nearest-neighbour search told a caller about the map around one point it is about
+/// to insert with InsertDownsampledHinted: every valid map point not in the list lies at
+/// Dist2(query, p) >= bound2 (float, as the search computed it). The engine keeps one per scan
+/// point from the update's last kNN of it (estimator::NearbyMapPoints). Plain value.
+struct NearbyHint {
+  static constexpr std::size_t kCapacity = 5;  ///< FAST-LIO's 5 neighbours
+  std::array<MapPoint, kCapacity> points{};    ///< the first `count` are valid, nearest first
+  std::array<PointId, kCapacity> ids{};        ///< their ids (same index)
+  std::size_t count = 0;                       ///< valid entries
+  MapPoint query{};                            ///< where the search was made
+  float bound2 = -1.0F;                        ///< m²: the unlisted points' lower bound; < 0: no hint
 };
 
 /// What a map did with its input, by reason. Plain value.
@@ -75,6 +89,18 @@ class PointMap {
   /// resolution-cube touched holds one point, the one nearest the cube centre among the points it
   /// held and the new ones (ties: smaller id, i.e. the older point, wins).
   virtual void InsertDownsampled(const MapPoint* points, std::size_t count, float resolution) = 0;
+  /// InsertDownsampled with one hint per point (same index; null: none): where a point's hint bounds
+  /// its whole cube (the cube's farthest corner strictly nearer the query than the bound), the map
+  /// may take the cube's stored points from the hint instead of searching for them. The caller
+  /// guarantees every hint describes the map as it is at this call for the points of the hinted
+  /// point's own cube (listed points deleted since then must have been taken out of the list:
+  /// a batch only changes the cubes it touches, so other points' cubes stay as described). Same
+  /// result as InsertDownsampled, bit for bit; maps that cannot use hints ignore them (default).
+  virtual void InsertDownsampledHinted(const MapPoint* points, std::size_t count, float resolution,
+                                       const NearbyHint* hints) {
+    (void)hints;
+    InsertDownsampled(points, count, resolution);
+  }
   /// Removes every stored point inside `box` (closed). Returns how many were removed.
   virtual std::size_t DeleteBox(const Box& box) = 0;
   /// Removes every stored point whose coordinates equal one of `points` exactly. Returns the count.

@@ -2,6 +2,8 @@
 // exactly those the map would have dropped, so the map ends up the same point for point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -145,6 +147,55 @@ TEST(MapSkip, MatcherKeepsNearbyPointsOnlyWhenAsked) {
       ASSERT_EQ(nearby[i].count, found.size()) << i;
       for (std::size_t k = 0; k < found.size(); ++k) EXPECT_EQ(nearby[i].points[k].x, found[k].p.x) << i;
     }
+  }
+}
+
+
+// The matcher's hints (issue #9, map stage): wherever a hint says it covers a cube, every map point
+// of that cube is in its list. Default search, a short max distance (the bound is max_dist²) and a
+// stability window wider than the list (the bound is the last listed distance).
+TEST(MapSkip, MatcherHintsListEveryMapPointOfTheCubesTheyCover) {
+  auto map = MakeMap(map::MapType::kIkdTree);
+  ASSERT_NE(map, nullptr);
+  std::mt19937_64 rng(11);
+  const std::vector<map::MapPoint> stored = RandomScan(rng, 3000);
+  map->InsertDownsampled(stored.data(), stored.size(), kRes);  // one point per cube, as the engine's map
+  std::vector<Eigen::Vector3d> points;
+  for (const map::MapPoint& p : RandomScan(rng, 200)) points.emplace_back(p.x, p.y, p.z);
+  for (int variant = 0; variant < 3; ++variant) {
+    ScanMatcherOptions options;
+    options.keep_nearby = true;
+    if (variant == 1) options.max_neighbor_distance = 0.6F;
+    if (variant == 2) {
+      options.stability.enabled = true;
+      options.stability.window_min = 12;  // wider than the list: cut at its 5th entry
+    }
+    ScanMatcher matcher(points, *map, options);
+    matcher.Match(NavState());
+    const std::vector<NearbyMapPoints> nearby = matcher.TakeNearby();
+    ASSERT_EQ(nearby.size(), points.size());
+    std::size_t covered = 0;
+    std::vector<map::MapEntry> in_box;
+    for (const NearbyMapPoints& h : nearby) {
+      const map::CubeKey c = map::CubeOf(h.query, kRes);
+      for (std::int64_t dx = -2; dx <= 2; ++dx) {
+        for (std::int64_t dy = -2; dy <= 2; ++dy) {
+          for (std::int64_t dz = -2; dz <= 2; ++dz) {
+            const map::CubeKey cube{c.x + dx, c.y + dy, c.z + dz};
+            if (!map::HintCoversCube(h, cube, kRes)) continue;
+            ++covered;
+            map->BoxSearch(map::CubeSearchBox(cube, kRes), in_box);
+            for (const map::MapEntry& e : in_box) {
+              if (!(map::CubeOf(e.p, kRes) == cube)) continue;
+              const bool listed = std::find(h.ids.begin(), h.ids.begin() + static_cast<std::ptrdiff_t>(h.count), e.id) !=
+                                  h.ids.begin() + static_cast<std::ptrdiff_t>(h.count);
+              ASSERT_TRUE(listed) << "variant " << variant << " id " << e.id;
+            }
+          }
+        }
+      }
+    }
+    EXPECT_GT(covered, points.size() / 20) << "variant " << variant;
   }
 }
 

@@ -2,6 +2,7 @@
 sextant_add_gtest(sextant_map_test
   map_property_test.cpp
   ikd_tree_test.cpp
+  ikd_hinted_insert_test.cpp
   ikd_box_code_test.cpp
   ikd_node_pool_test.cpp
   ivox_map_test.cpp

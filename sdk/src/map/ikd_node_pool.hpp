@@ -27,8 +27,8 @@ struct IkdNode {
   std::uint32_t size = 1;            ///< nodes in this sub-tree, deleted ones included
   std::uint32_t invalid = 0;         ///< deleted nodes in this sub-tree
   MapPoint p;                        ///< the node's point
-  std::uint32_t left = kNilNode;     ///< child with smaller coordinate on `axis` (free list: next)
-  std::uint32_t right = kNilNode;    ///< child with greater or equal coordinate on `axis`
+  std::uint32_t left = kNilNode;     ///< child inserts below p[axis] go to (free list: next)
+  std::uint32_t right = kNilNode;    ///< child the other inserts go to (a replaced p may not split them)
   std::uint32_t id_lo = 0;           ///< low 32 bits of the point id
   std::uint16_t id_hi = 0;           ///< bits 32..47 of the point id
   std::uint8_t axis_bits = 0;        ///< split axis 0..2 | kEscapeLeft | kEscapeRight

@@ -8,6 +8,7 @@ target_sources(sextant_sdk PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/stability_weights.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/static_initializer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/deskew.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scan_preprocessor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scan_matcher.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/worker_pool.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/background_job.cpp

@@ -62,30 +62,17 @@ struct ExpRotation {
   }
 };
 
-// One knot seen from the LiDAR frame at the scan end: a point p_imu(t) at τ after the knot maps to
-//   p_lidar_end = M·Exp(ω τ)·p_imu + c + V τ + A τ²
-// with M = R_ILᵀR_endᵀR_k, c = R_ILᵀ(R_endᵀ(p_k − p_end) − p_IL), V = R_ILᵀR_endᵀv_k, A = ½R_ILᵀR_endᵀa_k
-// (the extrinsic folded in per knot, not per point).
-struct EndFrameKnot {
-  TimeNs t = 0;
-  Eigen::Matrix3d m;
-  Eigen::Vector3d c;
-  Eigen::Vector3d v;
-  Eigen::Vector3d a;
-  Eigen::Vector3d omega;
-};
-
-std::vector<EndFrameKnot> ToEndFrame(const std::vector<ImuKnot>& knots, const Eigen::Matrix3d& r_end,
-                                     const Eigen::Vector3d& p_end, const NavState& state) {
-  std::vector<EndFrameKnot> out(knots.size());
+// The knots seen from the LiDAR frame at the scan end (EndFrameKnot), into `out` (resized).
+void ToEndFrame(const std::vector<ImuKnot>& knots, const Eigen::Matrix3d& r_end, const Eigen::Vector3d& p_end,
+                const NavState& state, std::vector<EndFrameKnot>* out) {
+  out->resize(knots.size());
   const Eigen::Matrix3d to_lidar = state.extrinsic_rotation.transpose() * r_end.transpose();
   const Eigen::Matrix3d r_il = state.extrinsic_rotation.transpose();
   for (std::size_t i = 0; i < knots.size(); ++i) {
     const ImuKnot& k = knots[i];
-    out[i] = {k.t, to_lidar * k.rotation, to_lidar * (k.position - p_end) - r_il * state.extrinsic_translation,
-              to_lidar * k.velocity, 0.5 * (to_lidar * k.accel_world), k.omega};
+    (*out)[i] = {k.t, to_lidar * k.rotation, to_lidar * (k.position - p_end) - r_il * state.extrinsic_translation,
+                 to_lidar * k.velocity, 0.5 * (to_lidar * k.accel_world), k.omega};
   }
-  return out;
 }
 
 // Whether knot k (< size) is the last one with t_k <= t. Points come in firing order, so the
@@ -201,25 +188,37 @@ bool DeskewPair(const SplatKnot& k, const SplatMatrix& r_li, const P3& p_li, con
 }
 #endif
 
-// The deskew loop over `count` points, the k-th being point_at(k) (a scan's own points, or the
-// ones an index list selects from it).
-template <typename PointAt>
-void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time, TimeNs end_time,
-                  const std::vector<ImuKnot>& knots, const NavState& state, std::vector<Eigen::Vector3f>* out) {
-  out->resize(count);
-  if (knots.empty()) {
-    for (std::size_t i = 0; i < count; ++i) {
-      const Point& pt = point_at(i);
-      (*out)[i] = Eigen::Vector3f(pt.x, pt.y, pt.z);
-    }
-    return;
-  }
+}  // namespace
+
+void ScanDeskewer::Prepare(TimeNs start_time, TimeNs end_time, const std::vector<ImuKnot>& knots,
+                           const NavState& state) {
+  start_time_ = start_time;
+  r_li_ = state.extrinsic_rotation;
+  p_li_ = state.extrinsic_translation;
+  knots_.clear();
+  if (knots.empty()) return;
   Eigen::Matrix3d r_end;
   Eigen::Vector3d p_end;
   PoseAt(knots, end_time, &r_end, &p_end);
-  const std::vector<EndFrameKnot> end_knots = ToEndFrame(knots, r_end, p_end, state);
-  const Eigen::Matrix3d& r_li = state.extrinsic_rotation;
-  const D3 p_li = ToD3(state.extrinsic_translation);
+  ToEndFrame(knots, r_end, p_end, state, &knots_);
+}
+
+// The deskew loop over `count` points, the k-th being point_at(k) (a scan's own points, or the
+// ones an index list selects from it). Every point's result depends on that point alone (`hint`
+// and the per-time cache only save work), so any split of a scan into parts gives the same bits.
+template <typename PointAt>
+void ScanDeskewer::DeskewPoints(std::size_t count, const PointAt& point_at, Eigen::Vector3f* out) const {
+  if (knots_.empty()) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const Point& pt = point_at(i);
+      out[i] = Eigen::Vector3f(pt.x, pt.y, pt.z);
+    }
+    return;
+  }
+  const std::vector<EndFrameKnot>& end_knots = knots_;
+  const TimeNs start_time = start_time_;
+  const Eigen::Matrix3d& r_li = r_li_;
+  const D3 p_li = ToD3(p_li_);
   // Per distinct point time (consecutive points often share one): the knot, the rotation and the
   // drift (V + A τ) τ; the same arithmetic as per point, so the result is bit-identical.
   std::size_t hint = 0;
@@ -249,7 +248,7 @@ void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time,
         splat_index = hint;
       }
       if (KnotCovers(end_knots, hint, t_next) && DeskewPair(splat, r_li_splat, p_li_splat, pt, next, NsToSeconds(t - k.t),
-                                                            NsToSeconds(t_next - k.t), &(*out)[i], &(*out)[i + 1])) {
+                                                            NsToSeconds(t_next - k.t), &out[i], &out[i + 1])) {
         ++i;
         have_last = false;  // `hint` may have moved on from the scalar path's cached time
         continue;
@@ -269,24 +268,37 @@ void DeskewPoints(std::size_t count, const PointAt& point_at, TimeNs start_time,
     const D3 imu_t = MulAdd(r_li, {pt.x, pt.y, pt.z}, p_li);
     // Into the world at the point's time, then into the LiDAR frame at the end (one knot matrix).
     const D3 end = MulAdd(k.m, rotation.Rotate(imu_t), ToD3(k.c));
-    (*out)[i] = Eigen::Vector3f(static_cast<float>(end.x + drift.x), static_cast<float>(end.y + drift.y),
-                                static_cast<float>(end.z + drift.z));
+    out[i] = Eigen::Vector3f(static_cast<float>(end.x + drift.x), static_cast<float>(end.y + drift.y),
+                             static_cast<float>(end.z + drift.z));
   }
 }
 
-}  // namespace
+void ScanDeskewer::DeskewSelected(const std::vector<Point>& points, const std::uint32_t* indices, std::size_t count,
+                                  Eigen::Vector3f* out) const {
+  const auto point_at = [&points, indices](std::size_t k) -> const Point& { return points[indices[k]]; };
+  DeskewPoints(count, point_at, out);
+}
+
+void ScanDeskewer::DeskewAll(const std::vector<Point>& points, Eigen::Vector3f* out) const {
+  const auto point_at = [&points](std::size_t i) -> const Point& { return points[i]; };
+  DeskewPoints(points.size(), point_at, out);
+}
 
 void DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
                 std::vector<Eigen::Vector3f>* out) {
-  const auto point_at = [&scan](std::size_t i) -> const Point& { return scan.points[i]; };
-  DeskewPoints(scan.points.size(), point_at, scan.start_time, end_time, knots, state, out);
+  ScanDeskewer deskewer;
+  deskewer.Prepare(scan.start_time, end_time, knots, state);
+  out->resize(scan.points.size());
+  deskewer.DeskewAll(scan.points, out->data());
 }
 
 void DeskewSelected(const std::vector<Point>& points, const std::vector<std::uint32_t>& indices, TimeNs start_time,
                     TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state,
                     std::vector<Eigen::Vector3f>* out) {
-  const auto point_at = [&points, &indices](std::size_t k) -> const Point& { return points[indices[k]]; };
-  DeskewPoints(indices.size(), point_at, start_time, end_time, knots, state, out);
+  ScanDeskewer deskewer;
+  deskewer.Prepare(start_time, end_time, knots, state);
+  out->resize(indices.size());
+  deskewer.DeskewSelected(points, indices.data(), indices.size(), out->data());
 }
 
 std::vector<Eigen::Vector3f> DeskewScan(const Scan& scan, TimeNs end_time, const std::vector<ImuKnot>& knots,

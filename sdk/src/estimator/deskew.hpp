@@ -24,6 +24,46 @@ struct ImuKnot {
   Eigen::Vector3d accel_world = Eigen::Vector3d::Zero();   ///< R(a_m − b_a) + g after t
 };
 
+/// One knot seen from the LiDAR frame at the scan end: a point p_imu(t) at τ after the knot maps to
+///   p_lidar_end = m·Exp(ω τ)·p_imu + c + v τ + a τ²
+/// with m = R_ILᵀR_endᵀR_k, c = R_ILᵀ(R_endᵀ(p_k − p_end) − p_IL), v = R_ILᵀR_endᵀv_k, a = ½R_ILᵀR_endᵀa_k
+/// (the extrinsic folded in per knot, not per point).
+struct EndFrameKnot {
+  TimeNs t = 0;
+  Eigen::Matrix3d m;
+  Eigen::Vector3d c;
+  Eigen::Vector3d v;
+  Eigen::Vector3d a;
+  Eigen::Vector3d omega;
+};
+
+/// Deskewing split in its per-scan part (Prepare: the knots in the end frame) and its per-point
+/// part, so that several threads can deskew parts of one scan with the knots computed once. A
+/// point's result depends on that point and the prepared scan only, never on which part or thread
+/// deskews it (the threads write disjoint outputs). Thread-safety: Prepare is not thread-safe;
+/// DeskewSelected is const and may run concurrently on disjoint outputs.
+class ScanDeskewer {
+ public:
+  /// Prepares a scan that starts at `start_time` (point time_offset_ns counts from it), moved to
+  /// `end_time` through `knots` (sorted by time; none: points are copied) with the extrinsic of
+  /// `state`. Reuses its buffer from scan to scan.
+  void Prepare(TimeNs start_time, TimeNs end_time, const std::vector<ImuKnot>& knots, const NavState& state);
+  /// Writes the deskewed points[indices[k]] into out[k] for k in [0, count).
+  void DeskewSelected(const std::vector<Point>& points, const std::uint32_t* indices, std::size_t count,
+                      Eigen::Vector3f* out) const;
+  /// Writes the deskewed points[k] into out[k] for k in [0, points.size()).
+  void DeskewAll(const std::vector<Point>& points, Eigen::Vector3f* out) const;
+
+ private:
+  template <typename PointAt>
+  void DeskewPoints(std::size_t count, const PointAt& point_at, Eigen::Vector3f* out) const;
+
+  TimeNs start_time_ = 0;
+  std::vector<EndFrameKnot> knots_;  // empty: the scan had no knots (points are copied)
+  Eigen::Matrix3d r_li_ = Eigen::Matrix3d::Identity();  // LiDAR → IMU rotation
+  Eigen::Vector3d p_li_ = Eigen::Vector3d::Zero();      // LiDAR origin in the IMU frame
+};
+
 /// The IMU pose at time t from the last knot at or before t (constant rate and acceleration):
 /// R = R_k·Exp(ω_k·τ), p = p_k + v_k·τ + ½a_k·τ². Times before the first knot use the first.
 void PoseAt(const std::vector<ImuKnot>& knots, TimeNs t, Eigen::Matrix3d* rotation, Eigen::Vector3d* position);

@@ -18,6 +18,7 @@
 #include "estimator/map_insert.hpp"
 #include "estimator/point_to_plane.hpp"
 #include "estimator/scan_matcher.hpp"
+#include "estimator/scan_preprocessor.hpp"
 #include "estimator/static_initializer.hpp"
 #include "estimator/worker_pool.hpp"
 #include "map/map_config.hpp"
@@ -68,6 +69,16 @@ preprocess::AdaptiveVoxelConfig MakeAdaptiveVoxelConfig(const OdometryConfig& c)
   return a;
 }
 
+// The fast path's settings (no segmentation, fixed voxel leaf).
+estimator::ScanPreprocessOptions MakePreprocessOptions(const OdometryConfig& c, double max_range) {
+  estimator::ScanPreprocessOptions p;
+  p.blind = c.blind;
+  p.max_range = max_range;
+  p.point_filter_num = static_cast<std::uint32_t>(c.point_filter_num);
+  p.voxel_leaf = static_cast<float>(c.filter_size_surf);
+  return p;
+}
+
 map::MapConfig MakeMapConfig(const OdometryConfig& c) {
   map::MapConfig m;
   m.type = c.map_type == "ivox" ? map::MapType::kIVox : map::MapType::kIkdTree;
@@ -81,6 +92,8 @@ map::MapConfig MakeMapConfig(const OdometryConfig& c) {
 // nearest-neighbour searches of the later iterates, which move points by millimetres.
 constexpr double kReassociateDistance = 0.1;
 
+constexpr double kMaxPlausibleRange = 1e4;  // m: a farther "point" is garbage
+
 class OdometryImpl final : public Odometry {
  public:
   OdometryImpl(const OdometryConfig& config, const estimator::EngineOptions& options, Logger logger,
@@ -88,7 +101,8 @@ class OdometryImpl final : public Odometry {
       : config_(config), options_(options), logger_(std::move(logger)), map_(std::move(map)),
         cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)),
         decimator_(static_cast<std::uint32_t>(config.point_filter_num)),
-        pool_(static_cast<std::size_t>(config.threads)) {
+        pool_(static_cast<std::size_t>(config.threads)),
+        preprocessor_(MakePreprocessOptions(config, kMaxPlausibleRange), &pool_) {
     estimator::StaticInitializerOptions init;
     init.window_s = config.init_window;
     init.gravity_magnitude = config.gravity;
@@ -130,8 +144,10 @@ class OdometryImpl final : public Odometry {
   void Initialize(const estimator::StaticInitialization& init, const ImuSample& last);
   void TryProcess();
   std::vector<ImuKnot> PropagateTo(TimeNs t_end);
-  std::vector<Eigen::Vector3f> Preprocess(const Scan& scan, const std::vector<ImuKnot>& knots, TimeNs t_end,
-                                          ScanResult* result, std::vector<std::uint32_t>* source);
+  const estimator::PreprocessedScan& Preprocess(const Scan& scan, const std::vector<ImuKnot>& knots, TimeNs t_end,
+                                                ScanResult* result);
+  const estimator::PreprocessedScan& PreprocessSerial(const Scan& scan, const std::vector<ImuKnot>& knots,
+                                                      TimeNs t_end, ScanResult* result);
   std::vector<ImuKnot> PredictConstantVelocity(TimeNs t_end);
   void ProcessScan(const Scan& scan, TimeNs t_end);
   void UpdateAgainstMap(const std::vector<Eigen::Vector3d>& points, ScanResult* result);
@@ -168,6 +184,7 @@ class OdometryImpl final : public Odometry {
   preprocess::RingDecimator decimator_;
   preprocess::RangeImageConfig segmentation_;
   estimator::WorkerPool pool_;  // the matcher's threads, started once
+  estimator::ScanPreprocessor preprocessor_;  // on pool_: blind, decimation, deskew, voxel filter
   // async_map_insert: the insert running in the background, and the skip count it reports.
   mutable estimator::BackgroundJob insert_job_;
   std::uint64_t async_skipped_ = 0;                // written by the job, read after its Wait
@@ -199,6 +216,7 @@ class OdometryImpl final : public Odometry {
   int consecutive_divergences_ = 0;
   int consecutive_rejections_ = 0;
   // Preprocessing buffers, reused scan after scan (their capacity settles at the largest scan).
+  estimator::PreprocessedScan preprocessed_;  // Preprocess's output
   Scan kept_;
   std::vector<std::uint32_t> kept_index_;
   std::vector<std::uint8_t> decimated_;  // per scan point: skipped by point_filter_num (segmentation only)
@@ -214,7 +232,6 @@ class OdometryImpl final : public Odometry {
 constexpr std::size_t kMaxScansBeforeInit = 20;
 constexpr int kRestartAfterDivergences = 3;
 constexpr int kLostAfterRejections = 10;
-constexpr double kMaxPlausibleRange = 1e4;  // m: a farther "point" is garbage
 
 bool AllFinite(const NavState& x) {
   return x.rotation.allFinite() && x.position.allFinite() && x.velocity.allFinite() && x.gyro_bias.allFinite() &&
@@ -426,9 +443,25 @@ std::vector<ImuKnot> OdometryImpl::PropagateTo(TimeNs t_end) {
   return knots;
 }
 
-std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const std::vector<ImuKnot>& knots,
-                                                      TimeNs t_end, ScanResult* result,
-                                                      std::vector<std::uint32_t>* source) {
+// The deskewed, downsampled points of `scan` and their scan indices. Without the segmentation and
+// the adaptive leaf: the ScanPreprocessor on the pool's threads; with them: PreprocessSerial.
+const estimator::PreprocessedScan& OdometryImpl::Preprocess(const Scan& scan, const std::vector<ImuKnot>& knots,
+                                                            TimeNs t_end, ScanResult* result) {
+  point_weights_.clear();
+  if (config_.range_image_filter || GroundWeighted() || config_.adaptive_voxel) {
+    return PreprocessSerial(scan, knots, t_end, result);
+  }
+  const TimeNs start = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
+  preprocessor_.Run(scan, start, t_end, knots, state_, &preprocessed_);
+  result->points_blind = preprocessed_.blind;
+  result->voxel_leaf = config_.filter_size_surf;
+  return preprocessed_;
+}
+
+// Preprocess with the range-image segmentation (range_image_filter, ground_weight) or the
+// adaptive voxel leaf, on the engine's thread.
+const estimator::PreprocessedScan& OdometryImpl::PreprocessSerial(const Scan& scan, const std::vector<ImuKnot>& knots,
+                                                                  TimeNs t_end, ScanResult* result) {
   Scan& kept = kept_;  // buffers kept across scans: no allocation per scan
   kept.start_time = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
   kept.end_time = t_end;
@@ -478,13 +511,13 @@ std::vector<Eigen::Vector3f> OdometryImpl::Preprocess(const Scan& scan, const st
   }
   std::vector<std::uint32_t>& voxel = voxel_kept_;
   Downsample(deskewed, result, &voxel);
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(voxel.size());
-  source->reserve(voxel.size());
-  point_weights_.clear();
+  estimator::PreprocessedScan& out = preprocessed_;
+  out.points.clear();
+  out.source.clear();
+  out.blind = result->points_blind;
   for (std::uint32_t v : voxel) {
-    out.push_back(deskewed[v]);
-    source->push_back(kept_index[v]);
+    out.points.push_back(deskewed[v]);
+    out.source.push_back(kept_index[v]);
     if (GroundWeighted()) point_weights_.push_back(ground[v] != 0 ? config_.ground_weight : 1.0);
   }
   return out;
@@ -747,8 +780,8 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
   const TimeNs before_time = state_time_;
   const std::vector<ImuKnot> knots = config_.lidar_only ? PredictConstantVelocity(t_end) : PropagateTo(t_end);
   const Clock::time_point t1 = Clock::now();
-  std::vector<std::uint32_t> source;
-  const std::vector<Eigen::Vector3f> points_f = Preprocess(scan, knots, t_end, &result, &source);
+  const estimator::PreprocessedScan& kept = Preprocess(scan, knots, t_end, &result);
+  const std::vector<Eigen::Vector3f>& points_f = kept.points;  // valid until the next scan's Preprocess
   std::vector<Eigen::Vector3d> points(points_f.size());
   for (std::size_t i = 0; i < points_f.size(); ++i) points[i] = points_f[i].cast<double>();
   result.points_used = static_cast<std::uint32_t>(points.size());
@@ -779,8 +812,9 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
     result.map_bytes = map_->MemoryUsage();
   }
   result.state = estimator::ToPublicState(state_, covariance_, t_end);
+  result.deskewed.reserve(points_f.size());
   for (std::size_t i = 0; i < points_f.size(); ++i) {
-    Point p = scan.points[source[i]];
+    Point p = scan.points[kept.source[i]];
     p.x = points_f[i].x();
     p.y = points_f[i].y();
     p.z = points_f[i].z();

@@ -4,6 +4,7 @@
 // rings and keeps the others dense. Per ring, the kept points stay spread over every laser.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,18 @@ class RingDecimator {
   explicit RingDecimator(std::uint32_t every) : every_(every == 0 ? 1 : every) {}
   /// Starts a new scan: every ring's next point is kept again (the buffer is kept).
   void StartScan() { to_skip_.assign(to_skip_.size(), 0U); }
+  /// Starts a part of a scan that follows `counted[r]` points of each ring r (points of rings past
+  /// the end of `counted`: none), so that a scan cut into parts, each with its own decimator,
+  /// keeps the same points as one decimator over the whole scan.
+  void StartScanAfter(const std::vector<std::uint32_t>& counted) {
+    StartScan();
+    if (every_ == 1) return;
+    if (to_skip_.size() < counted.size()) to_skip_.resize(counted.size(), 0U);
+    for (std::size_t r = 0; r < counted.size(); ++r) {
+      const std::uint32_t into_stride = counted[r] % every_;  // position in the ring's stride
+      to_skip_[r] = into_stride == 0 ? 0U : every_ - into_stride;
+    }
+  }
   /// Counts the next point of `ring` and says whether it is kept.
   bool Keep(std::uint16_t ring) {
     if (every_ == 1) return true;

@@ -8,20 +8,6 @@ namespace {
 constexpr std::uint32_t kEmptySlot = 0xFFFFFFFFU;
 constexpr std::size_t kInitialSlots = 1024;
 
-// Packs three 21-bit voxel coordinates (±1 048 575 voxels per axis) into one key.
-std::int64_t VoxelKey(std::int64_t x, std::int64_t y, std::int64_t z) {
-  constexpr std::int64_t kBias = 1 << 20;
-  constexpr std::int64_t kMask = (1 << 21) - 1;
-  return (((x + kBias) & kMask) << 42) | (((y + kBias) & kMask) << 21) | ((z + kBias) & kMask);
-}
-
-// floor(v) as an integer for finite |v| < 2^62, without the libm call std::floor becomes on
-// x86-64's baseline ISA (no SSE4.1 round): the same value, a fraction of the cost per point.
-std::int64_t FloorToInt(float v) {
-  const auto i = static_cast<std::int64_t>(v);  // truncates toward zero
-  return static_cast<float>(i) > v ? i - 1 : i;
-}
-
 // Fibonacci hashing: the top `bits` bits of key·2⁶⁴/φ, to which every key bit contributes (a
 // multiply and a shift instead of splitmix64's five steps; the kept points do not depend on it).
 std::size_t SlotOf(std::int64_t key, unsigned bits) {
@@ -71,7 +57,7 @@ void VoxelFilter::Grow() {
 }
 
 // Empties only the slots this scan filled: no pass over the whole table.
-void VoxelFilter::Clear() {
+void VoxelFilter::Start() {
   if (slots_.empty()) {
     slots_.assign(kInitialSlots, Slot{0, 0.0F, kEmptySlot});
     slot_bits_ = Log2(kInitialSlots);
@@ -89,19 +75,25 @@ void VoxelFilter::Downsample(const std::vector<Eigen::Vector3f>& points, float l
     }
     return;
   }
-  Clear();
+  Start();
   for (std::uint32_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3f& p = points[i];
-    if (!p.allFinite()) continue;
-    const Eigen::Vector3f scaled = p / leaf;
-    const std::int64_t cx = FloorToInt(scaled.x());
-    const std::int64_t cy = FloorToInt(scaled.y());
-    const std::int64_t cz = FloorToInt(scaled.z());
-    const Eigen::Vector3f cell(static_cast<float>(cx), static_cast<float>(cy), static_cast<float>(cz));
-    const Eigen::Vector3f centre = (cell.array() + 0.5F) * leaf;
-    Offer({VoxelKey(cx, cy, cz), (p - centre).squaredNorm(), i});
+    const VoxelCell c = VoxelCellOf(points[i], leaf);
+    if (c.key != kNoVoxel) Offer({c.key, c.dist2, i});
   }
   CollectAscending(points.size(), kept);
+}
+
+void VoxelFilter::OfferCells(const std::vector<VoxelCell>& cells, std::size_t begin, std::size_t end,
+                             std::size_t part, std::size_t parts) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const VoxelCell& c = cells[i];
+    if (c.key == kNoVoxel || (parts > 1 && VoxelPart(c.key, parts) != part)) continue;
+    Offer({c.key, c.dist2, static_cast<std::uint32_t>(i)});
+  }
+}
+
+void VoxelFilter::MarkWinners(std::vector<std::uint8_t>* flags) const {
+  for (std::uint32_t u : used_) (*flags)[slots_[u].index] = 1;
 }
 
 // The winners in ascending order: few voxels for many points (a Livox scan) are cheaper sorted;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <iterator>
 
 #include "math/so3.hpp"
@@ -219,6 +221,52 @@ TEST(Deskew, SelectedPointsMatchTheirCopyAsAScan) {
   for (std::size_t k = 0; k < indices.size(); ++k) EXPECT_EQ(selected[k], expected[k]) << "point " << k;
   const Eigen::Vector3f first(raw[indices[0]].x, raw[indices[0]].y, raw[indices[0]].z);
   EXPECT_GT((selected[0] - first).norm(), 1e-3F);  // it was moved
+}
+
+TEST(Deskew, AnySplitIntoPartsGivesTheSameBits) {
+  // The engine's threads deskew index ranges of one scan with one prepared ScanDeskewer: every
+  // cut (inside an SSE2 pair, inside a group sharing a time, at a knot) gives the whole call's bits.
+  NavState state;
+  state.extrinsic_rotation = math::Exp(Eigen::Vector3d(0.1, 0.02, -0.3));
+  state.extrinsic_translation = Eigen::Vector3d(0.05, 0.1, -0.1);
+  std::vector<ImuKnot> knots;
+  for (int k = 0; k <= 10; ++k) {
+    ImuKnot knot;
+    knot.t = k * 10'000'000LL;
+    TruePose(NsToSeconds(knot.t), &knot.rotation, &knot.position);
+    knot.velocity = Eigen::Vector3d(4.0, -1.0, 0.2);
+    knot.accel_world = Eigen::Vector3d(0.5, 0.1 * k, 0.0);
+    knot.omega = Eigen::Vector3d(0.1, 0.3, 1.0 + 1.5 * k);  // the later steps exceed 0.1 rad
+    knots.push_back(knot);
+  }
+  std::vector<Point> raw;
+  for (std::uint32_t i = 0; i < 400; ++i) {
+    Point pt;
+    pt.x = 5.0F - 0.02F * static_cast<float>(i % 41);
+    pt.y = 1.0F + 0.015F * static_cast<float>(i);
+    pt.z = -0.4F + 0.01F * static_cast<float>(i % 13);
+    pt.time_offset_ns = (i / 2) * 500'000U;  // pairs share a time
+    raw.push_back(pt);
+  }
+  std::vector<std::uint32_t> indices;
+  for (std::uint32_t i = 0; i < raw.size(); i += 1 + i % 3) indices.push_back(i);
+  std::vector<Eigen::Vector3f> whole;
+  DeskewSelected(raw, indices, 0, 100'000'000, knots, state, &whole);
+  ScanDeskewer deskewer;
+  deskewer.Prepare(0, 100'000'000, knots, state);
+  for (std::size_t step : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{7}, std::size_t{64}}) {
+    std::vector<Eigen::Vector3f> parts(indices.size());
+    for (std::size_t b = 0; b < indices.size(); b += step) {
+      const std::size_t m = std::min(step, indices.size() - b);
+      deskewer.DeskewSelected(raw, indices.data() + b, m, parts.data() + b);
+    }
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      ASSERT_EQ(std::memcmp(parts[k].data(), whole[k].data(), sizeof(float) * 3), 0) << "step " << step << " point " << k;
+    }
+  }
+  std::vector<Eigen::Vector3f> all(raw.size());
+  deskewer.DeskewAll(raw, all.data());
+  for (std::size_t k = 0; k < indices.size(); ++k) ASSERT_EQ(all[indices[k]], whole[k]) << "point " << k;
 }
 
 }  // namespace

@@ -66,6 +66,36 @@ TEST(RingDecimator, KeepsWhatTheModuloRuleKeeps) {
   }
 }
 
+// A scan cut into parts, each part's decimator started after the ring counts of the points
+// before it, keeps what one decimator over the whole scan keeps (the engine's threads do this).
+TEST(RingDecimator, PartsStartedAfterTheirPrefixKeepWhatTheWholeScanKeeps) {
+  std::vector<std::uint16_t> rings;
+  std::uint32_t state = 99U;
+  for (int i = 0; i < 3000; ++i) {
+    state = state * 1664525U + 1013904223U;
+    rings.push_back(static_cast<std::uint16_t>((state >> 16) % 23U));
+  }
+  for (std::uint32_t every : {1U, 2U, 3U, 5U}) {
+    RingDecimator whole(every);
+    whole.StartScan();
+    std::vector<bool> expected;
+    for (std::uint16_t r : rings) expected.push_back(whole.Keep(r));
+    for (std::size_t cut : {std::size_t{1}, std::size_t{17}, std::size_t{999}, std::size_t{2999}}) {
+      RingDecimator part(every);
+      part.Keep(22);  // state left from an earlier scan: StartScanAfter resets it
+      std::vector<std::uint32_t> counted;
+      for (std::size_t i = 0; i < cut; ++i) {
+        if (rings[i] >= counted.size()) counted.resize(rings[i] + 1U, 0U);
+        ++counted[rings[i]];
+      }
+      part.StartScanAfter(counted);
+      for (std::size_t i = cut; i < rings.size(); ++i) {
+        ASSERT_EQ(part.Keep(rings[i]), expected[i]) << "every " << every << " cut " << cut << " point " << i;
+      }
+    }
+  }
+}
+
 TEST(RingDecimator, OneKeepsEverythingAndZeroActsAsOne) {
   for (std::uint32_t every : {0U, 1U}) {
     RingDecimator decimator(every);

@@ -87,5 +87,39 @@ TEST(VoxelFilter, ReusedAcrossScansOfChangingSizeMatchesTheDefinition) {
   }
 }
 
+// One filter per VoxelPart, each offered only its part's voxels among all the cells, marks the
+// same winners as one filter over everything (the engine's threads split the filter this way).
+TEST(VoxelFilter, PartsByVoxelMarkTheWholeFiltersWinners) {
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::Vector3f> points = RandomCloud(rng, 30000, 6.0F);
+  points[17] = Eigen::Vector3f(std::numeric_limits<float>::quiet_NaN(), 0.0F, 0.0F);
+  points[18] = points[19];  // an exact tie: the lower index wins
+  const std::vector<std::uint32_t> expected = VoxelDownsample(points, 0.4F);
+  std::vector<VoxelCell> cells;
+  for (const Eigen::Vector3f& p : points) cells.push_back(VoxelCellOf(p, 0.4F));
+  EXPECT_EQ(cells[17].key, kNoVoxel);
+  for (std::size_t parts : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}}) {
+    std::vector<std::uint8_t> flags(points.size(), 0);
+    std::vector<std::size_t> voxels_per_part;
+    for (std::size_t part = 0; part < parts; ++part) {
+      VoxelFilter filter;
+      filter.Start();
+      // Offered in two ranges, as the engine offers each thread's range of the scan in turn.
+      filter.OfferCells(cells, 0, 12345, part, parts);
+      filter.OfferCells(cells, 12345, cells.size(), part, parts);
+      filter.MarkWinners(&flags);
+      voxels_per_part.push_back(filter.voxels());
+    }
+    std::vector<std::uint32_t> kept;
+    for (std::uint32_t i = 0; i < flags.size(); ++i) {
+      if (flags[i] != 0) kept.push_back(i);
+    }
+    EXPECT_EQ(kept, expected) << parts << " parts";
+    for (std::size_t v : voxels_per_part) {
+      EXPECT_GT(v, expected.size() / parts / 2) << parts << " parts";  // roughly balanced
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sextant::preprocess

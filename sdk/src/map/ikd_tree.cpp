@@ -523,7 +523,11 @@ std::uint32_t IkdTree::FindRec(std::uint32_t n, const MapEntry& e) {
   if (node.invalid == node.size || !node.BoxContains(e.p)) return kNilNode;  // (labelled ones too)
   path_.push_back(n);
   if ((node.flags & kNodeDeleted) == 0 && node.id() == e.id) return n;
-  for (const std::uint32_t c : {node.left, node.right}) {
+  // The side an insert of e would take first: right unless a replaced point moved the split.
+  const bool left_first = Coord(e.p, node.axis()) < Coord(node.p, node.axis());
+  const std::uint32_t first = left_first ? node.left : node.right;
+  const std::uint32_t second = left_first ? node.right : node.left;
+  for (const std::uint32_t c : {first, second}) {
     const std::uint32_t found = FindRec(c, e);
     if (found != kNilNode) return found;
   }

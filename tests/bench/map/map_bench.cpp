@@ -2,12 +2,15 @@
 //   build/rel/tests/bench/map/sextant_map_bench --benchmark_filter=Demo
 // All counters are process CPU time (ms_per_round, *_ms, *_us_per_scan).
 // Workload 1 is ikd-Tree's own demo workload; workload 2 a LIO workload on decoded scans of the real
-// HDL-32E and VLS-128 captures (synthetic ring scans when ../shared is missing).
+// HDL-32E and VLS-128 captures (synthetic ring scans when ../shared is missing). BM_Knn* time the
+// ikd-Tree's 5-NN alone on fixed trees (time per query: the inverted rate "per_query", CPU time).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -293,6 +296,115 @@ void BM_LioSynthetic(benchmark::State& state) { RunLio(state, Synthetic(), stati
 BENCHMARK(BM_LioHdl32e)->Arg(0)->Arg(1)->ArgNames({"ivox"})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LioVls128)->Arg(0)->Arg(1)->ArgNames({"ivox"})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LioSynthetic)->Arg(0)->Arg(1)->ArgNames({"ivox"})->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// ---------------------------------------------------------------- kNN alone
+
+// The query benchmarks' trees rebuild inline: their shape, and so the instruction count of a
+// query, is then the same in every run (parallel rebuilds make it depend on the worker's timing).
+IkdTreeConfig InlineRebuilds() {
+  IkdTreeConfig config;
+  config.rebuild_mode = RebuildMode::kInline;
+  return config;
+}
+
+// The demo workload's final tree (the same operations and random draws as BM_IkdDemoWorkload).
+const IkdTree& DemoTree() {
+  static const std::unique_ptr<IkdTree> tree = [] {
+    std::mt19937_64 rng(42);
+    auto map = std::make_unique<IkdTree>(InlineRebuilds());
+    std::vector<MapPoint> inserted(20000);
+    for (MapPoint& p : inserted) p = UniformPoint(rng);
+    map->Insert(inserted.data(), inserted.size());
+    std::vector<MapPoint> batch(200);
+    for (int round = 1; round <= 1000; ++round) {
+      for (MapPoint& p : batch) p = UniformPoint(rng);
+      map->Insert(batch.data(), batch.size());
+      inserted.insert(inserted.end(), batch.begin(), batch.end());
+      for (int i = 0; i < 100; ++i) map->DeletePoints(&inserted[rng() % inserted.size()], 1);
+      if (round % 500 == 0) {
+        for (int b = 0; b < 4; ++b) {
+          const MapPoint c = UniformPoint(rng);
+          map->DeleteBox({c, {c.x + 1.5F, c.y + 1.5F, c.z + 1.5F}});
+        }
+      }
+      for (int q = 0; q < 200; ++q) UniformPoint(rng);  // the demo's query draws
+    }
+    map->Sync();
+    return map;
+  }();
+  return *tree;
+}
+
+void RunQueries(benchmark::State& state, const IkdTree& tree, const std::vector<MapPoint>& queries,
+                float max_dist) {
+  std::vector<Neighbor> out;
+  std::size_t found = 0;
+  for (auto _ : state) {
+    for (const MapPoint& q : queries) {
+      tree.Knn(q, 5, max_dist, out);
+      found += out.size();
+    }
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["per_query"] = benchmark::Counter(static_cast<double>(queries.size()),
+                                                   benchmark::Counter::kIsIterationInvariantRate |
+                                                       benchmark::Counter::kInvert);
+  state.counters["nbrs_per_query"] =
+      static_cast<double>(found) / static_cast<double>(queries.size() * state.iterations());
+}
+
+// 5-NN without a distance limit at uniform random points of the demo's ~146k-point tree.
+void BM_KnnDemoTree(benchmark::State& state) {
+  std::mt19937_64 rng(7);
+  std::vector<MapPoint> queries(4096);
+  for (MapPoint& q : queries) q = UniformPoint(rng);
+  RunQueries(state, DemoTree(), queries, std::numeric_limits<float>::infinity());
+}
+BENCHMARK(BM_KnnDemoTree)->Unit(benchmark::kMicrosecond);
+
+// The LIO workload's tree after 60 HDL-32E scans, queried (5-NN, max 5 m) with the next scan the
+// way the engine does: its points thinned to one per 0.5 m cube, kept in firing order. (Visiting
+// them in a Morton order of 1 m cells instead was tried for the matcher: fewer L1 misses, more L2
+// misses, slower.)
+struct LioQuerySet {
+  std::unique_ptr<IkdTree> tree;
+  std::vector<MapPoint> queries;  // world points, firing order
+};
+const LioQuerySet& LioQueries() {
+  static const LioQuerySet set = [] {
+    LioQuerySet s;
+    s.tree = std::make_unique<IkdTree>(InlineRebuilds());
+    const ScanList& raw = Hdl32().empty() ? Synthetic() : Hdl32();
+    constexpr int kScans = 60;
+    MapPoint origin;
+    for (int i = 0; i < kScans; ++i) {
+      const auto world = Transform(raw[static_cast<std::size_t>(i) % raw.size()], i, &origin);
+      s.tree->InsertDownsampled(world.data(), world.size(), 0.5F);
+      DeleteOutsideCube(*s.tree, origin, 50.0F);
+    }
+    s.tree->Sync();
+    const std::vector<MapPoint>& scan = raw[static_cast<std::size_t>(kScans) % raw.size()];
+    std::vector<CubeKey> seen;  // first point per cube, in firing order
+    std::vector<MapPoint> thinned;
+    for (const MapPoint& p : scan) {
+      const CubeKey key = CubeOf(p, 0.5F);
+      const auto at = std::lower_bound(seen.begin(), seen.end(), key);
+      if (at != seen.end() && *at == key) continue;
+      seen.insert(at, key);
+      thinned.push_back(p);
+    }
+    s.queries = Transform(thinned, kScans, &origin);
+    return s;
+  }();
+  return set;
+}
+
+void BM_KnnLioScan(benchmark::State& state) {
+  const LioQuerySet& set = LioQueries();
+  RunQueries(state, *set.tree, set.queries, 5.0F);
+  state.counters["queries"] = static_cast<double>(set.queries.size());
+}
+BENCHMARK(BM_KnnLioScan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sextant::map

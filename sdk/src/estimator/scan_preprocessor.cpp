@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <thread>
 
 namespace sextant::estimator {
 namespace {
@@ -31,18 +32,15 @@ void ScanPreprocessor::Run(const Scan& scan, TimeNs start_time, TimeNs end_time,
   kept_index_.resize(n);
   deskewed_.resize(n);
   cells_.resize(n);
-  const auto run = [this, tasks](const std::function<void(std::size_t)>& task) {
-    if (pool_ != nullptr) {
-      pool_->Run(tasks, task);
-    } else {
-      task(0);
-    }
-  };
-  run([this, &scan](std::size_t t) { SelectAndDeskew(scan, &parts_[t]); });
   winner_.assign(n, 0);
-  if (options_.voxel_leaf > 0.0F) {
-    run([this](std::size_t t) { FilterVoxels(t); });
+  JobState job;
+  const std::function<void(std::size_t)> task = [this, &scan, &job](std::size_t) { RunTask(scan, &job); };
+  if (pool_ != nullptr) {
+    pool_->Run(tasks, task);
   } else {
+    task(0);
+  }
+  if (!(options_.voxel_leaf > 0.0F)) {
     for (std::size_t t = 0; t < tasks; ++t) {
       for (std::size_t i = parts_[t].begin; i < parts_[t].begin + parts_[t].kept; ++i) {
         winner_[i] = cells_[i].key != preprocess::kNoVoxel ? 1 : 0;
@@ -50,6 +48,28 @@ void ScanPreprocessor::Run(const Scan& scan, TimeNs start_time, TimeNs end_time,
     }
   }
   Gather(out);
+}
+
+// One pool task: ranges claimed one after another until none is left, then (once every range is
+// done) voxel parts the same way. Which thread takes which range or part never changes a bit of
+// the result, and a thread waits only for ranges that running threads hold: the caller takes the
+// ranges of a worker that starts late (WorkerPool::Run still waits for every worker to take the
+// job), and one pool job (one wake-up of the workers) covers both steps.
+void ScanPreprocessor::RunTask(const Scan& scan, JobState* job) {
+  for (std::size_t r = job->next_range.fetch_add(1); r < parts_used_; r = job->next_range.fetch_add(1)) {
+    try {
+      SelectAndDeskew(scan, &parts_[r]);
+    } catch (...) {
+      job->failed.store(true);
+      job->ranges_done.fetch_add(1, std::memory_order_release);
+      throw;
+    }
+    job->ranges_done.fetch_add(1, std::memory_order_release);
+  }
+  // Every range is claimed; the cells of all of them must be written before any voxel part reads them.
+  while (job->ranges_done.load(std::memory_order_acquire) < parts_used_) std::this_thread::yield();
+  if (!(options_.voxel_leaf > 0.0F) || job->failed.load()) return;
+  for (std::size_t p = job->next_part.fetch_add(1); p < parts_used_; p = job->next_part.fetch_add(1)) FilterVoxels(p);
 }
 
 // Points per ring before the part's range, so that its decimator continues the scan's strides.

@@ -1,14 +1,16 @@
 // The engine's scan preprocessing on its worker threads: blind and range cut, the per-ring
 // point_filter_num decimation, deskew to the scan end, then the voxel filter (filter_size_surf).
-// The scan is cut into fixed index ranges, one per thread, for the selection and the deskew (each
-// thread starts its ring decimator where the points before its range leave it, and every point's
-// deskew depends on that point alone); the voxel filter is split by voxels (VoxelPart), so each
-// voxel's winner, a total order on (distance, index), is found by one thread among all its points.
-// The kept points come out in scan order: the same bits for any thread count.
+// The scan is cut into fixed index ranges, as many as threads, for the selection and the deskew
+// (each range's ring decimator starts where the points before the range leave it, and every
+// point's deskew depends on that point alone); the voxel filter is split by voxels (VoxelPart),
+// so each voxel's winner, a total order on (distance, index), is found by one table among all its
+// points. The threads claim ranges, then parts, as they get free; results land by index and the
+// kept points come out in scan order: the same bits for any thread count or claiming order.
 #pragma once
 
 #include <Eigen/Core>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -52,8 +54,9 @@ class ScanPreprocessor {
            const NavState& state, PreprocessedScan* out);
 
  private:
-  // One thread's share: its index range of the scan, and its own decimator, counts and voxel table.
-  struct alignas(64) Part {  // a cache line of its own: each thread writes its part
+  // One index range of the scan with its decimator and counts, and one voxel part's table (the
+  // thread that claims the range, or the part, is the only one to touch them in a job).
+  struct alignas(64) Part {  // cache lines of its own: threads write their parts at once
     std::size_t begin = 0;  // scan index range [begin, end)
     std::size_t end = 0;
     std::size_t kept = 0;   // points kept from the range (at kept_index_[begin..begin + kept))
@@ -62,6 +65,14 @@ class ScanPreprocessor {
     std::vector<std::uint32_t> ring_counts;  // points per ring before `begin`
     preprocess::VoxelFilter voxels;          // the voxels of VoxelPart == this part's number
   };
+  // Claims of one Run, shared by its pool tasks.
+  struct JobState {
+    std::atomic<std::size_t> next_range{0};   // the next scan range to claim
+    std::atomic<std::size_t> ranges_done{0};  // ranges selected, deskewed and filed into cells
+    std::atomic<std::size_t> next_part{0};    // the next voxel part to claim
+    std::atomic<bool> failed{false};          // a range threw: no voxel step (Run rethrows)
+  };
+  void RunTask(const Scan& scan, JobState* job);
   void SelectAndDeskew(const Scan& scan, Part* part);
   void CountRingsBefore(const Scan& scan, Part* part) const;
   void FilterVoxels(std::size_t part_number);

@@ -87,7 +87,7 @@ void ApplyPointWeights(const std::vector<std::optional<PlaneResidual>>& results,
 ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::PointMap& map,
                          const ScanMatcherOptions& options, WorkerPool* pool)
     : points_(points), map_(map), options_(options), associations_(points.size()),
-      nearby_(options.keep_nearby ? points.size() : 0), pool_(pool) {
+      nearby_(options.keep_nearby ? points.size() : 0), results_(points.size()), pool_(pool) {
   if (pool_ == nullptr) {
     own_pool_ = std::make_unique<WorkerPool>(static_cast<std::size_t>(std::max(1, options.threads)));
     pool_ = own_pool_.get();
@@ -95,7 +95,7 @@ ScanMatcher::ScanMatcher(const std::vector<Eigen::Vector3d>& points, const map::
 }
 
 MeasurementBatch ScanMatcher::Match(const NavState& iterate) {
-  std::vector<std::optional<PlaneResidual>> results(points_.size());
+  std::vector<std::optional<PlaneResidual>>& results = results_;  // every slot is rewritten below
   const std::size_t wanted = std::min(pool_->size(), static_cast<std::size_t>(std::max(1, options_.threads)));
   const std::size_t threads = std::clamp<std::size_t>(wanted, 1, std::max<std::size_t>(1, points_.size() / 64));
   std::vector<Scratch> scratch(threads);

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "estimator/iterated_update.hpp"
@@ -78,6 +79,9 @@ class ScanMatcher {
   ScanMatcherOptions options_;
   std::vector<Association> associations_;
   std::vector<NearbyMapPoints> nearby_;  // per point, beside its association (same index)
+  // Per point: its measurement at the current iterate. Kept across iterates: ~200 B a point, a
+  // fresh megabyte per iterate was page-faulted in anew each time (the allocator returns it).
+  std::vector<std::optional<PlaneResidual>> results_;
   std::unique_ptr<WorkerPool> own_pool_;  // when no pool was given
   WorkerPool* pool_;
   std::size_t searches_ = 0;

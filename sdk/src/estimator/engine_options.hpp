@@ -18,6 +18,10 @@ struct EngineOptions {
   /// was matched against (before its own insert), stage_times.map_ns no longer holds the insert,
   /// and scan k+1's update_ns holds any wait for it.
   bool async_map_insert = false;
+  /// The preprocess stage (blind cut, decimation, deskew, voxel filter) on the engine's thread
+  /// only instead of the worker pool: the same bits either way (tested); for A/B of the pool's
+  /// benefit, which depends on how fast the second core answers (on a loaded machine it loses).
+  bool serial_preprocess = false;
 };
 
 /// Odometry::Create with internal switches.

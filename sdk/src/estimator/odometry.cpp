@@ -102,7 +102,7 @@ class OdometryImpl final : public Odometry {
         cube_(config.cube_side_length, config.det_range), adaptive_voxel_(MakeAdaptiveVoxelConfig(config)),
         decimator_(static_cast<std::uint32_t>(config.point_filter_num)),
         pool_(static_cast<std::size_t>(config.threads)),
-        preprocessor_(MakePreprocessOptions(config, kMaxPlausibleRange), &pool_) {
+        preprocessor_(MakePreprocessOptions(config, kMaxPlausibleRange), options.serial_preprocess ? nullptr : &pool_) {
     estimator::StaticInitializerOptions init;
     init.window_s = config.init_window;
     init.gravity_magnitude = config.gravity;

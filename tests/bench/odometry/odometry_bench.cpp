@@ -38,7 +38,7 @@ void SetCounters(benchmark::State& state, const bench::PassFigures& f) {
 // pose and scan k+1's propagate and preprocess; same poses). Its wall per scan is still from scan
 // in to pose out (ScanResult::stage_times.total_ns): the insert is out of that path, and any wait
 // for it is in the next scan's update. CPU per scan still holds all of the insert's CPU time.
-void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool async = false) {
+void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool async = false, bool serial_preprocess = false) {
   const bench::SimSequence& seq = bench::LoadSimSequence("sextant_odometry_bench", spec);
   if (!seq.error.empty()) {
     state.SkipWithError(seq.error.c_str());
@@ -47,10 +47,11 @@ void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool asyn
   OdometryConfig config = seq.config;
   config.threads = 2;  // as the gate asks
   bench::EngineFactory create;
-  if (async) {
-    create = [](const OdometryConfig& c) {
+  if (async || serial_preprocess) {
+    create = [async, serial_preprocess](const OdometryConfig& c) {
       estimator::EngineOptions options;
-      options.async_map_insert = true;
+      options.async_map_insert = async;
+      options.serial_preprocess = serial_preprocess;
       return estimator::CreateOdometry(c, options);
     };
   }
@@ -71,6 +72,12 @@ BENCHMARK_CAPTURE(BM_Odometry, vlp16_office_handheld_async_insert, bench::SimSeq
 BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_async_insert, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, true)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_async_insert, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, true)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+// The same sequences with the preprocess stage on the engine's thread only (EngineOptions::
+// serial_preprocess; same poses): the A/B of the preprocess on the pool within one binary.
+BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_serial_preprocess, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, false, true)
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_serial_preprocess, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, false, true)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 
 }  // namespace

@@ -548,7 +548,7 @@ typedef struct sextant_odometry_result {
   int32_t converged;                /**< 1 when the update converged */
   int32_t first_scan;               /**< 1 when the scan only seeded the map */
   double information_eigenvalues[6];  /**< ascending; a small one flags a degenerate direction */
-  uint64_t map_points;              /**< points in the map after the insert */
+  uint64_t map_points;              /**< points in the map the scan was matched against (before its insert) */
   size_t deskewed_count;            /**< points sextant_odometry_deskewed_points gives */
   /* The struct of the first release ends here (SEXTANT_ODOMETRY_RESULT_V1_SIZE bytes); a caller
    * whose size is that gets the fields above only. Health fields (docs/robustness.md): */
@@ -586,7 +586,7 @@ typedef struct sextant_odometry_result {
   /** Wall-clock time the engine spent on this scan, ns (steady clock; diagnostics only, not
    *  deterministic). */
   int64_t processing_ns;
-  /** Bytes the map holds after the insert (its storage, counted by the map; the process RSS is
+  /** Bytes the map of map_points holds (its storage, counted by the map; the process RSS is
    *  above it by the allocator's slack and the engine's buffers: docs/architecture.md). */
   uint64_t map_bytes;
 } sextant_odometry_result;

@@ -86,7 +86,8 @@ Result<std::string> FormatOdometryOption(const OdometryConfig& config, std::stri
   for (const auto& [name, field] : {std::pair{"adaptive_voxel", &OdometryConfig::adaptive_voxel},
                                     std::pair{"range_image_filter", &OdometryConfig::range_image_filter},
                                     std::pair{"stability_weighting", &OdometryConfig::stability_weighting},
-                                    std::pair{"degeneracy_remap", &OdometryConfig::degeneracy_remap}}) {
+                                    std::pair{"degeneracy_remap", &OdometryConfig::degeneracy_remap},
+                                    std::pair{"overlap_map_insert", &OdometryConfig::overlap_map_insert}}) {
     if (key == name) return std::string(config.*field ? "true" : "false");
   }
   return Status(StatusCode::kNotFound, "unknown option '" + std::string(key) + "'");

@@ -48,6 +48,10 @@ struct OdometryConfig {
   double init_window = 1.0;           ///< s: still window for static initialization
   double gravity = 9.80665;           ///< m/s²: local gravity magnitude
   int threads = 1;                    ///< worker threads for matching; results do not depend on it
+  /// With threads >= 2, scan k's cube move and map insert run on one more thread while the caller
+  /// takes scan k's result and feeds scan k+1 (the engine waits for it before the map is read
+  /// again): the same poses, covariances and map bits either way, only stage_times differ.
+  bool overlap_map_insert = true;
   /// No IMU: a constant-velocity prior between scans (acc_cov / gyr_cov then act as the variance
   /// of the per-scan velocity / rate change, so the pose prior grows by cov·Δt²); no
   /// initialization wait; IMU samples are ignored and counted; the world frame is the first
@@ -108,7 +112,9 @@ struct ScanStageTimes {
   std::int64_t propagate_ns = 0;   ///< IMU propagation (or the constant-velocity prediction)
   std::int64_t preprocess_ns = 0;  ///< blind / decimation, deskew, voxel filter
   std::int64_t update_ns = 0;      ///< iterated update with its matching
-  std::int64_t map_ns = 0;         ///< local-map cube move and map insert
+  /// Local-map cube move and map insert; with overlap_map_insert only handing the insert over
+  /// (its time then overlaps the caller's, and a wait for it lands in the next scan's update_ns).
+  std::int64_t map_ns = 0;
   std::int64_t total_ns = 0;       ///< the whole scan
 };
 
@@ -128,8 +134,8 @@ struct ScanResult {
   /// Ascending eigenvalues of the pose information HᵀR⁻¹H (rotation+position): a small one
   /// flags a direction the scan did not constrain (degeneracy).
   std::array<double, 6> information_eigenvalues{};
-  std::uint64_t map_points = 0;     ///< points in the map after the insert
-  std::uint64_t map_bytes = 0;      ///< bytes the map holds after the insert (its MemoryUsage)
+  std::uint64_t map_points = 0;     ///< points in the map the scan was matched against (before its insert)
+  std::uint64_t map_bytes = 0;      ///< bytes that map holds (its MemoryUsage)
   double residual_rms = 0.0;        ///< m: RMS of the point-to-plane residuals at the last iterate
   /// Largest over smallest information eigenvalue (1 = isotropic; capped at 1e15 when a
   /// direction is unconstrained; 0 without update).

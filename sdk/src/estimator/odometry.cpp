@@ -161,6 +161,12 @@ class OdometryImpl final : public Odometry {
   void DropNoise(Scan* kept, std::vector<std::uint32_t>* kept_index, ScanResult* result,
                  std::vector<std::uint8_t>* ground);
   bool GroundWeighted() const { return config_.ground_weight != 1.0; }
+  // A scan's start and end on the IMU clock (time_offset_lidar_to_imu added).
+  TimeNs StartOnImuClock(const Scan& scan) const { return scan.start_time + LidarToImuNs(); }
+  TimeNs EndOnImuClock(const Scan& scan) const { return scan.end_time + LidarToImuNs(); }
+  TimeNs LidarToImuNs() const { return SecondsToNs(config_.time_offset_lidar_to_imu); }
+  // The overlapped insert takes one more thread, so a single-threaded engine keeps it inline.
+  bool OverlapInsert() const { return config_.overlap_map_insert && config_.threads >= 2; }
   void Downsample(const std::vector<Eigen::Vector3f>& deskewed, ScanResult* result, std::vector<std::uint32_t>* kept);
   std::uint64_t InsertIntoMap(const std::vector<Eigen::Vector3d>& points, const NavState& state,
                               const std::vector<estimator::NearbyMapPoints>& nearby);
@@ -185,7 +191,7 @@ class OdometryImpl final : public Odometry {
   preprocess::RangeImageConfig segmentation_;
   estimator::WorkerPool pool_;  // the matcher's threads, started once
   estimator::ScanPreprocessor preprocessor_;  // on pool_: blind, decimation, deskew, voxel filter
-  // async_map_insert: the insert running in the background, and the skip count it reports.
+  // overlap_map_insert: the insert running in the background, and the skip count it reports.
   mutable estimator::BackgroundJob insert_job_;
   std::uint64_t async_skipped_ = 0;                // written by the job, read after its Wait
   mutable std::uint64_t async_skipped_total_ = 0;  // folded in by FinishMapInsert
@@ -260,7 +266,7 @@ OdometryCounters OdometryImpl::counters() const {
   return c;
 }
 
-// async_map_insert: waits for the background insert (if any). Every map access starts with it.
+// overlap_map_insert: waits for the background insert (if any). Every map access starts with it.
 void OdometryImpl::FinishMapInsert() const {
   if (!insert_job_.pending()) return;
   insert_job_.Wait();
@@ -344,7 +350,7 @@ Status OdometryImpl::AddScan(const Scan& scan) {
 
 Status OdometryImpl::CheckScanClock(const Scan& scan) {
   if (config_.lidar_only || !have_imu_) return Status::Ok();
-  const TimeNs t_end = scan.end_time + SecondsToNs(config_.time_offset_lidar_to_imu);
+  const TimeNs t_end = EndOnImuClock(scan);
   const TimeNs apart = t_end - last_imu_time_;
   if (std::fabs(NsToSeconds(apart)) <= config_.max_clock_offset) return Status::Ok();
   ++counters_.scans_clock_mismatch;
@@ -393,7 +399,7 @@ void OdometryImpl::ResetImuRatePose() {
 void OdometryImpl::TryProcess() {
   if (config_.lidar_only) {
     for (; !scans_.empty(); scans_.pop_front()) {
-      ProcessScan(scans_.front(), scans_.front().end_time + SecondsToNs(config_.time_offset_lidar_to_imu));
+      ProcessScan(scans_.front(), EndOnImuClock(scans_.front()));
     }
     return;
   }
@@ -403,7 +409,7 @@ void OdometryImpl::TryProcess() {
   }
   while (!scans_.empty()) {
     const Scan& scan = scans_.front();
-    const TimeNs t_end = scan.end_time + SecondsToNs(config_.time_offset_lidar_to_imu);
+    const TimeNs t_end = EndOnImuClock(scan);
     const bool imu_covers = have_imu_ && last_imu_time_ > t_end;
     if (!initialized_ || t_end <= state_time_) {
       if (!imu_covers && !initialized_) return;  // may still initialize before this scan ends
@@ -451,8 +457,7 @@ const estimator::PreprocessedScan& OdometryImpl::Preprocess(const Scan& scan, co
   if (config_.range_image_filter || GroundWeighted() || config_.adaptive_voxel) {
     return PreprocessSerial(scan, knots, t_end, result);
   }
-  const TimeNs start = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
-  preprocessor_.Run(scan, start, t_end, knots, state_, &preprocessed_);
+  preprocessor_.Run(scan, StartOnImuClock(scan), t_end, knots, state_, &preprocessed_);
   result->points_blind = preprocessed_.blind;
   result->voxel_leaf = config_.filter_size_surf;
   return preprocessed_;
@@ -463,7 +468,7 @@ const estimator::PreprocessedScan& OdometryImpl::Preprocess(const Scan& scan, co
 const estimator::PreprocessedScan& OdometryImpl::PreprocessSerial(const Scan& scan, const std::vector<ImuKnot>& knots,
                                                                   TimeNs t_end, ScanResult* result) {
   Scan& kept = kept_;  // buffers kept across scans: no allocation per scan
-  kept.start_time = scan.start_time + SecondsToNs(config_.time_offset_lidar_to_imu);
+  kept.start_time = StartOnImuClock(scan);
   kept.end_time = t_end;
   kept.points.clear();
   std::vector<std::uint32_t>& kept_index = kept_index_;  // resized (not cleared) below
@@ -482,11 +487,7 @@ const estimator::PreprocessedScan& OdometryImpl::PreprocessSerial(const Scan& sc
     const Point& p = scan.points[i];
     // Blind points count in their ring's stride, so the kept ones stay evenly spaced in angle.
     const bool skip = !decimator_.Keep(p.ring);
-    const double x = p.x;
-    const double y = p.y;
-    const double z = p.z;
-    const double r2 = x * x + y * y + z * z;
-    if (!(r2 >= blind2) || !(r2 <= kMaxPlausibleRange * kMaxPlausibleRange)) {  // NaN fails both
+    if (!estimator::WithinRange(p, blind2, kMaxPlausibleRange * kMaxPlausibleRange)) {
       ++result->points_blind;
       continue;
     }
@@ -590,7 +591,7 @@ std::uint64_t OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& po
   return skipped;
 }
 
-// async_map_insert: the same insert on the background thread, with its own copies of what the
+// overlap_map_insert: the same insert on the background thread, with its own copies of what the
 // engine changes meanwhile (the state; the points and nearby map points are moved in).
 void OdometryImpl::StartMapInsert(std::vector<Eigen::Vector3d> points) {
   FinishMapInsert();
@@ -789,15 +790,17 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
   UpdateAgainstMap(points, &result);
   if (config_.lidar_only) LearnConstantVelocity(before, before_time, result);
   const Clock::time_point t3 = Clock::now();
+  result.map_points = map_->ValidSize();  // the map this scan was matched against
+  result.map_bytes = map_->MemoryUsage();
   if (const std::string reason = DivergenceReason(result); !reason.empty()) {
     Recover(t_end, reason, &result);
   } else {
-    if (options_.async_map_insert) {
-      result.map_points = map_->ValidSize();  // before the insert: the map this scan was matched against
-      result.map_bytes = map_->MemoryUsage();
-      if (!result.rejected) StartMapInsert(std::move(points));
-    } else if (!result.rejected) {
-      counters_.points_map_skipped += InsertIntoMap(points, state_, nearby_);
+    if (!result.rejected) {
+      if (OverlapInsert()) {
+        StartMapInsert(std::move(points));
+      } else {
+        counters_.points_map_skipped += InsertIntoMap(points, state_, nearby_);
+      }
     }
     consecutive_divergences_ = 0;
     have_good_ = true;
@@ -807,10 +810,6 @@ void OdometryImpl::ProcessScan(const Scan& scan, TimeNs t_end) {
     good_omega_ = cv_omega_;
   }
   const Clock::time_point t4 = Clock::now();
-  if (!insert_job_.pending()) {  // not read while the background insert runs (set above then)
-    result.map_points = map_->ValidSize();
-    result.map_bytes = map_->MemoryUsage();
-  }
   result.state = estimator::ToPublicState(state_, covariance_, t_end);
   result.deskewed.reserve(points_f.size());
   for (std::size_t i = 0; i < points_f.size(); ++i) {

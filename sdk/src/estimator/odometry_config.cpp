@@ -119,6 +119,7 @@ const std::vector<Entry>& Table() {
       Double("init_window", &OdometryConfig::init_window),
       Double("gravity", &OdometryConfig::gravity),
       Int("threads", &OdometryConfig::threads),
+      Bool("overlap_map_insert", &OdometryConfig::overlap_map_insert),
       Bool("lidar_only", &OdometryConfig::lidar_only),
       Double("max_imu_gap", &OdometryConfig::max_imu_gap),
       Double("max_clock_offset", &OdometryConfig::max_clock_offset),

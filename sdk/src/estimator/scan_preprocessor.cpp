@@ -97,11 +97,7 @@ void ScanPreprocessor::SelectAndDeskew(const Scan& scan, Part* part) {
     const Point& p = scan.points[i];
     // Blind points count in their ring's stride, so the kept ones stay evenly spaced in angle.
     const bool skip = !part->decimator.Keep(p.ring);
-    const double x = p.x;
-    const double y = p.y;
-    const double z = p.z;
-    const double r2 = x * x + y * y + z * z;
-    if (!(r2 >= blind2) || !(r2 <= max2)) {  // NaN fails both
+    if (!WithinRange(p, blind2, max2)) {
       ++blind;
       continue;
     }

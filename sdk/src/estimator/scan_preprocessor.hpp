@@ -34,6 +34,16 @@ struct ScanPreprocessOptions {
   std::size_t min_points_per_thread = 2048;
 };
 
+/// The blind / range cut: true for a point whose squared range lies in [blind2, max2]. Blind
+/// points still count in their ring's decimation stride (the caller's rule), and NaN fails.
+inline bool WithinRange(const Point& p, double blind2, double max2) {
+  const double x = p.x;
+  const double y = p.y;
+  const double z = p.z;
+  const double r2 = x * x + y * y + z * z;
+  return r2 >= blind2 && r2 <= max2;
+}
+
 /// What preprocessing keeps of one scan (the caller's buffers, reused scan after scan).
 struct PreprocessedScan {
   std::vector<Eigen::Vector3f> points;  ///< deskewed to the scan end; the voxel winners in scan order

@@ -34,11 +34,12 @@ void SetCounters(benchmark::State& state, const bench::PassFigures& f) {
   state.counters["matches"] = matches / n;
 }
 
-// async: estimator::EngineOptions::async_map_insert (scan k's insert overlaps the return of its
-// pose and scan k+1's propagate and preprocess; same poses). Its wall per scan is still from scan
+// overlap: OdometryConfig::overlap_map_insert, on by default (scan k's insert overlaps the return
+// of its pose and scan k+1's propagate and preprocess; same poses). The wall per scan is from scan
 // in to pose out (ScanResult::stage_times.total_ns): the insert is out of that path, and any wait
-// for it is in the next scan's update. CPU per scan still holds all of the insert's CPU time.
-void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool async = false, bool serial_preprocess = false) {
+// for it is in the next scan's update. CPU per scan still holds all of the insert's CPU time. The
+// *_sync_insert cases turn it off: their map stage holds the insert (the per-stage breakdown).
+void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool overlap = true, bool serial_preprocess = false) {
   const bench::SimSequence& seq = bench::LoadSimSequence("sextant_odometry_bench", spec);
   if (!seq.error.empty()) {
     state.SkipWithError(seq.error.c_str());
@@ -46,12 +47,12 @@ void BM_Odometry(benchmark::State& state, bench::SimSequenceSpec spec, bool asyn
   }
   OdometryConfig config = seq.config;
   config.threads = 2;  // as the gate asks
+  config.overlap_map_insert = overlap;
   bench::EngineFactory create;
-  if (async || serial_preprocess) {
-    create = [async, serial_preprocess](const OdometryConfig& c) {
+  if (serial_preprocess) {
+    create = [](const OdometryConfig& c) {
       estimator::EngineOptions options;
-      options.async_map_insert = async;
-      options.serial_preprocess = serial_preprocess;
+      options.serial_preprocess = true;
       return estimator::CreateOdometry(c, options);
     };
   }
@@ -66,18 +67,18 @@ BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle, bench::SimSequenceSpec{"hd
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
-// The same sequences with the overlapped map insert (not the default engine: see engine_options.hpp).
-BENCHMARK_CAPTURE(BM_Odometry, vlp16_office_handheld_async_insert, bench::SimSequenceSpec{"vlp16_office_handheld", "office", "vlp16", "handheld", 15.0, 0.0}, true)
+// The same sequences with the map insert inline (overlap_map_insert off): the stage breakdown.
+BENCHMARK_CAPTURE(BM_Odometry, vlp16_office_handheld_sync_insert, bench::SimSequenceSpec{"vlp16_office_handheld", "office", "vlp16", "handheld", 15.0, 0.0}, false)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_async_insert, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, true)
+BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_sync_insert, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, false)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_async_insert, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, true)
+BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_sync_insert, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, false)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 // The same sequences with the preprocess stage on the engine's thread only (EngineOptions::
 // serial_preprocess; same poses): the A/B of the preprocess on the pool within one binary.
-BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_serial_preprocess, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, false, true)
+BENCHMARK_CAPTURE(BM_Odometry, hdl32e_street_vehicle_serial_preprocess, bench::SimSequenceSpec{"hdl32e_street_vehicle", "street", "hdl32e", "vehicle", 15.0, 0.0}, true, true)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_serial_preprocess, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, false, true)
+BENCHMARK_CAPTURE(BM_Odometry, avia_office_handheld_serial_preprocess, bench::SimSequenceSpec{"avia_office_handheld", "office", "avia", "handheld", 15.0, 0.0}, true, true)
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
 
 }  // namespace

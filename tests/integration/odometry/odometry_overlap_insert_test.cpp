@@ -1,13 +1,12 @@
-// The overlapped map insert (estimator::EngineOptions::async_map_insert): the map insert of scan k
-// runs in the background while scan k+1 is propagated and preprocessed. It must not change a bit
-// of the poses, covariances or the map, for any thread count; only the documented map_points
-// meaning (the map before the scan's own insert) differs.
+// The overlapped map insert (OdometryConfig::overlap_map_insert, on by default, active with
+// threads >= 2): the map insert of scan k runs in the background while scan k+1 is propagated and
+// preprocessed. It must not change a bit of any result (poses, covariances, map_points, the map)
+// for any thread count; only stage_times differ.
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "engine_runner.hpp"
-#include "estimator/engine_options.hpp"
 #include "sextant/trajectory.hpp"
 
 namespace sextant {
@@ -20,14 +19,14 @@ struct EngineRun {
   std::vector<float> map;  // MapPoints after the last scan
 };
 
-EngineRun RunWith(const OdometryConfig& config, bool async) {
-  estimator::EngineOptions options;
-  options.async_map_insert = async;
-  auto odometry = estimator::CreateOdometry(config, options, Logger::Silent());
+EngineRun RunWith(OdometryConfig config, bool overlap, std::size_t scans = testing::Room().scans.size()) {
+  config.overlap_map_insert = overlap;
+  auto odometry = Odometry::Create(config, Logger::Silent());
   EXPECT_TRUE(odometry) << odometry.status().ToString();
   EngineRun run;
   if (!odometry) return run;
-  run.out = testing::RunEngineOn(**odometry, testing::Room().imu, testing::Room().scans);
+  const std::vector<Scan>& all = testing::Room().scans;
+  run.out = testing::RunEngineOn(**odometry, testing::Room().imu, std::vector<Scan>(all.begin(), all.begin() + scans));
   (*odometry)->MapPoints(&run.map);
   return run;
 }
@@ -47,20 +46,22 @@ void ExpectSameAsSync(const EngineRun& sync, const EngineRun& async, const char*
     EXPECT_EQ(a.state.covariance, b.state.covariance) << what << " scan " << i;
     EXPECT_EQ(a.matches, b.matches) << what << " scan " << i;
     EXPECT_EQ(a.residual_rms, b.residual_rms) << what << " scan " << i;
-    // The async map_points is the map the scan was matched against: the sync value one scan back.
-    EXPECT_EQ(b.map_points, i == 0 ? 0U : sync.out.results[i - 1].map_points) << what << " scan " << i;
+    EXPECT_EQ(a.map_points, b.map_points) << what << " scan " << i;
+    EXPECT_EQ(a.map_bytes, b.map_bytes) << what << " scan " << i;
   }
   EXPECT_EQ(sync.map, async.map) << what;  // the final map, point for point in insertion order
   EXPECT_EQ(sync.out.counters.points_map_skipped, async.out.counters.points_map_skipped) << what;
   EXPECT_EQ(sync.out.counters.scans, async.out.counters.scans) << what;
 }
 
-TEST(AsyncMapInsert, SameBitsAsTheSynchronousInsertForAnyThreadCount) {
+TEST(OverlapMapInsert, IsOnByDefault) { EXPECT_TRUE(OdometryConfig{}.overlap_map_insert); }
+
+TEST(OverlapMapInsert, SameBitsAsTheInlineInsertForAnyThreadCount) {
   const EngineRun sync = RunWith(OdometryConfig{}, false);
   ASSERT_GT(sync.out.results.size(), 50U);
   ASSERT_GT(sync.map.size(), 300U);
   ASSERT_GT(sync.out.counters.points_map_skipped, 0U);  // the skip's nearby points went along too
-  for (int threads : {1, 2, 4}) {
+  for (int threads : {1, 2, 4}) {  // (1 thread: the insert stays inline)
     OdometryConfig config;
     config.threads = threads;
     const EngineRun async = RunWith(config, true);
@@ -68,13 +69,32 @@ TEST(AsyncMapInsert, SameBitsAsTheSynchronousInsertForAnyThreadCount) {
   }
 }
 
-TEST(AsyncMapInsert, SameBitsWithTheIVox) {
+TEST(OverlapMapInsert, SameBitsWithTheIVox) {
   OdometryConfig config;
   config.map_type = "ivox";
   config.threads = 2;
   const EngineRun sync = RunWith(config, false);
   ASSERT_GT(sync.out.results.size(), 50U);
   ExpectSameAsSync(sync, RunWith(config, true), "ivox");
+}
+
+// ScanResult::map_points is the map the scan was matched against: the map the engine holds after
+// the scans before it, whether the insert overlaps or not.
+TEST(OverlapMapInsert, MapPointsCountTheMapTheScanWasMatchedAgainst) {
+  OdometryConfig config;
+  config.threads = 2;
+  const EngineRun full = RunWith(config, true);
+  ASSERT_GT(full.out.results.size(), 50U);
+  for (std::size_t scans : {std::size_t{30}, std::size_t{55}}) {
+    for (bool overlap : {false, true}) {
+      const EngineRun part = RunWith(config, overlap, scans);
+      const std::size_t done = part.out.results.size();
+      ASSERT_GT(done, 0U);
+      ASSERT_LT(done, full.out.results.size());
+      EXPECT_EQ(full.out.results[done].map_points, part.map.size() / 3) << scans << " scans, overlap " << overlap;
+    }
+  }
+  EXPECT_EQ(full.out.results.front().map_points, 0U);  // the first scan met an empty map
 }
 
 }  // namespace

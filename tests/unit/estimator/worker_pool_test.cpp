@@ -1,10 +1,12 @@
-// The matcher's persistent threads: every task of every job runs exactly once, task t always on
-// the same thread, the caller takes task 0, errors come back to the caller.
+// The engine's persistent threads: every task of every job runs exactly once, on whichever thread
+// claims it first (the caller included, so a late worker does not hold it up), tasks run
+// concurrently, errors come back to the caller.
 #include "estimator/worker_pool.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -12,24 +14,64 @@
 namespace sextant::estimator {
 namespace {
 
-TEST(WorkerPool, RunsEachTaskOnceOnAFixedThreadJobAfterJob) {
+TEST(WorkerPool, RunsEachTaskOnceJobAfterJob) {
   WorkerPool pool(3);
   ASSERT_EQ(pool.size(), 3U);
-  std::vector<std::thread::id> first(3);
   for (int job = 0; job < 500; ++job) {
-    std::vector<int> runs(3, 0);
-    std::vector<std::thread::id> ids(3);
-    pool.Run(3, [&](std::size_t t) {
-      ++runs[t];
-      ids[t] = std::this_thread::get_id();
-    });
-    EXPECT_EQ(runs, (std::vector<int>{1, 1, 1})) << "job " << job;
-    EXPECT_EQ(ids[0], std::this_thread::get_id());
-    if (job == 0) first = ids;
-    EXPECT_EQ(ids, first) << "job " << job;
+    std::vector<std::atomic<int>> runs(3);
+    pool.Run(3, [&](std::size_t t) { ++runs[t]; });
+    for (std::size_t t = 0; t < 3; ++t) EXPECT_EQ(runs[t].load(), 1) << "job " << job << " task " << t;
   }
-  EXPECT_NE(first[1], first[2]);
-  EXPECT_NE(first[1], first[0]);
+}
+
+// Tasks run in parallel: task 0 can wait for task 1 to start (a worker or the caller takes it,
+// whichever of them is not running task 0), and it does not deadlock.
+TEST(WorkerPool, TasksRunConcurrently) {
+  WorkerPool pool(2);
+  for (int job = 0; job < 50; ++job) {
+    std::atomic<bool> started{false};
+    bool saw = false;
+    pool.Run(2, [&](std::size_t t) {
+      if (t == 1) {
+        started = true;
+        return;
+      }
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (!started && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+      saw = started;
+    });
+    EXPECT_TRUE(saw) << "job " << job;
+  }
+}
+
+// The caller takes tasks no worker has started (a late worker never holds it up), and a worker
+// takes tasks while the caller is busy: task 1 runs on both kinds of thread over the jobs, and
+// per-task results reduced in task order are the same in every job all the same.
+TEST(WorkerPool, TaskToThreadVariesButTaskOrderReductionsDoNot) {
+  WorkerPool pool(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  int task1_on_caller = 0;
+  int task1_on_worker = 0;
+  const auto partial = [](std::size_t t) {
+    double sum = 0.0;
+    for (int i = 1; i <= 1000; ++i) sum += 1.0 / (static_cast<double>(t) * 1000.0 + i);
+    return sum;
+  };
+  const double expected = partial(0) + partial(1);
+  for (int job = 0; job < 400; ++job) {
+    std::vector<double> part(2, 0.0);
+    std::vector<std::thread::id> ids(2);
+    pool.Run(2, [&](std::size_t t) {
+      ids[t] = std::this_thread::get_id();
+      if (t == 0 && job % 2 == 1) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      part[t] = partial(t);
+    });
+    EXPECT_EQ(part[0] + part[1], expected) << "job " << job;
+    if (ids[1] == caller) ++task1_on_caller;
+    if (ids[1] != caller) ++task1_on_worker;
+  }
+  EXPECT_GT(task1_on_caller, 0);
+  EXPECT_GT(task1_on_worker, 0);
 }
 
 TEST(WorkerPool, FewerTasksThanThreadsLeavesTheRestIdle) {

@@ -53,8 +53,8 @@ void ScanPreprocessor::Run(const Scan& scan, TimeNs start_time, TimeNs end_time,
 // One pool task: ranges claimed one after another until none is left, then (once every range is
 // done) voxel parts the same way. Which thread takes which range or part never changes a bit of
 // the result, and a thread waits only for ranges that running threads hold: the caller takes the
-// ranges of a worker that starts late (WorkerPool::Run still waits for every worker to take the
-// job), and one pool job (one wake-up of the workers) covers both steps.
+// ranges of a worker that starts late (or never claims a task: WorkerPool hands unstarted tasks
+// to whichever thread is free), and one pool job (one wake-up of the workers) covers both steps.
 void ScanPreprocessor::RunTask(const Scan& scan, JobState* job) {
   for (std::size_t r = job->next_range.fetch_add(1); r < parts_used_; r = job->next_range.fetch_add(1)) {
     try {

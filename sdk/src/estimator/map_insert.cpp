@@ -35,6 +35,11 @@ std::vector<std::uint32_t> NearestPerCube(const std::vector<map::MapPoint>& worl
   return kept;
 }
 
+// Whether one of the cube move's delete boxes holds q (it is gone from the map since its search).
+bool InAnyBox(const std::vector<map::Box>& boxes, const map::MapPoint& q) {
+  return std::any_of(boxes.begin(), boxes.end(), [&](const map::Box& b) { return map::InBox(b, q); });
+}
+
 // A stored point of w's cube at most as far from its centre that the boxes do not delete.
 bool CubeHeldBetter(const map::MapPoint& w, const NearbyMapPoints& nearby, float resolution,
                     const std::vector<map::Box>& deleted) {
@@ -49,8 +54,7 @@ bool CubeHeldBetter(const map::MapPoint& w, const NearbyMapPoints& nearby, float
       continue;
     }
     if (!(map::CubeOf(q, resolution) == key) || map::CubeCentreDist2(q, key, resolution) > wd) continue;
-    const bool removed = std::any_of(deleted.begin(), deleted.end(), [&](const map::Box& b) { return map::InBox(b, q); });
-    if (!removed) return true;
+    if (!InAnyBox(deleted, q)) return true;
   }
   return false;
 }
@@ -62,7 +66,7 @@ NearbyMapPoints CurrentHint(const NearbyMapPoints& nearby, const std::vector<map
   h.count = 0;
   for (std::size_t k = 0; k < nearby.count; ++k) {
     const map::MapPoint& q = nearby.points[k];
-    if (std::any_of(deleted.begin(), deleted.end(), [&](const map::Box& b) { return map::InBox(b, q); })) continue;
+    if (InAnyBox(deleted, q)) continue;
     h.points[h.count] = q;
     h.ids[h.count] = nearby.ids[k];
     ++h.count;

@@ -507,14 +507,17 @@ void IkdTree::DownsampleCube(const CubeKey& key, float res, const MapEntry& best
   }
 }
 
-void IkdTree::RemoveEntry(const MapEntry& e) {
+// The region of exactly one stored point: e's id at e's position, boxes not re-coded.
+IkdTree::Region IkdTree::PointRegion(const MapEntry& e) {
   Region r;
   r.box = {e.p, e.p};
   r.only = e.id;
   r.use_only = true;
   r.point_only = true;
-  DeleteRegion(r);
+  return r;
 }
+
+void IkdTree::RemoveEntry(const MapEntry& e) { DeleteRegion(PointRegion(e)); }
 
 // The valid node holding e (its id at its position), with path_ = its ancestors and itself.
 std::uint32_t IkdTree::FindRec(std::uint32_t n, const MapEntry& e) {
@@ -549,12 +552,7 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     return false;
   }
   if (JobActive() && recording_ && std::find(path_.begin(), path_.end(), job_root_) != path_.end()) {
-    Region r;
-    r.box = {old.p, old.p};
-    r.only = old.id;
-    r.use_only = true;
-    r.point_only = true;
-    log_.push_back({false, {}, r});
+    log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], fresh.p);

@@ -95,6 +95,7 @@ class IkdTree final : public PointMap {
   void DownsampleCube(const CubeKey& key, float res, const MapEntry& best, const NearbyHint* hint);
   void InsertDownsampledBatch(const MapPoint* points, std::size_t count, float resolution,
                               const NearbyHint* hints);
+  static Region PointRegion(const MapEntry& e);
   void RemoveEntry(const MapEntry& e);
   bool ReplaceEntry(const MapEntry& old, const MapEntry& fresh);
   std::uint32_t FindRec(std::uint32_t n, const MapEntry& e);

@@ -309,7 +309,7 @@ void IkdTree::PollRebuild(bool wait) {
       InsertAt(fresh, op.entry);
     } else {
       std::size_t removed = 0;
-      DeleteRec(fresh, op.region, removed);
+      DeleteFrom(fresh, op.region, removed);
     }
   }
   path_.clear();
@@ -448,12 +448,56 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   path_.pop_back();
 }
 
+// A point region ({p, p}, no cube or exception test) deletes what DeleteRec would, with the same
+// labels, counts and candidates, but tests each child before descending: of the ~45 nodes a
+// delete in the demo tree looks at, two thirds are children whose box misses the point.
+void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed) {
+  if (n == kNilNode) return;
+  IkdNode& node = pool_[n];
+  if (node.invalid == node.size) return;
+  const IkdNode::Relation rel = node.RelationTo(r.box);
+  if (!rel.intersects) return;
+  if (!r.use_only && rel.inside) {
+    removed += node.size - node.invalid;
+    MarkTreeDeleted(n);
+    return;
+  }
+  DeletePointRec(n, r, removed);
+}
+
+// The body of DeletePointAt for a node the point may be under (boxes are not re-coded: see
+// DeleteRec).
+void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed) {
+  IkdNode& node = pool_[n];
+  path_.push_back(n);
+  const std::size_t before = removed;
+  if ((node.flags & kNodeDeleted) == 0 && InBox(r.box, node.p) && (!r.use_only || node.id() == r.only)) {
+    node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
+    ++removed;
+  }
+  DeletePointAt(node.left, r, removed);
+  DeletePointAt(node.right, r, removed);
+  if (removed != before) {
+    node.invalid += static_cast<std::uint32_t>(removed - before);
+    NoteCandidate(n);
+  }
+  path_.pop_back();
+}
+
+void IkdTree::DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed) {
+  if (r.point_only) {
+    DeletePointAt(n, r, removed);
+  } else {
+    DeleteRec(n, r, removed);
+  }
+}
+
 std::size_t IkdTree::DeleteRegion(const Region& r) {
   if (JobActive()) log_.push_back({false, {}, r});
   path_.clear();
   candidate_.node = kNilNode;
   std::size_t removed = 0;
-  DeleteRec(root_, r, removed);
+  DeleteFrom(root_, r, removed);
   if (candidate_.node == kNilNode && root_ != kNilNode && removed > 0) {
     path_.assign(1, root_);  // the root itself may have been labelled whole
     NoteCandidate(root_);

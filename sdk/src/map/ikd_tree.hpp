@@ -69,7 +69,7 @@ class IkdTree final : public PointMap {
     bool use_cube = false;
     bool use_except = false;
     bool use_only = false;
-    bool point_only = false;  // a point-wise delete (DeletePoints): boxes are not re-coded
+    bool point_only = false;  // a point-wise delete (box {p, p}, no cube or except): boxes are not re-coded
   };
   /// One modification, recorded while a parallel rebuild runs, replayed onto its result.
   struct LoggedOp {
@@ -104,6 +104,9 @@ class IkdTree final : public PointMap {
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
   void InsertAt(std::uint32_t& root, const MapEntry& e);
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const;
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;

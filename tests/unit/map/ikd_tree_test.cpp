@@ -217,6 +217,43 @@ TEST(IkdTree, PointDeleteRemovesEveryExactDuplicate) {
 }
 
 
+// A point delete labels a whole sub-tree when all its valid points sit on the point (a built
+// block of copies), and walks only the nodes whose boxes hold it: with every rebuild mode the
+// counts, the answers and the attributes stay those of brute force.
+TEST(IkdTree, PointDeleteOfABlockOfCopiesMatchesBruteForce) {
+  for (RebuildMode mode : {RebuildMode::kNone, RebuildMode::kInline, RebuildMode::kParallel}) {
+    IkdTree tree(Mode(mode));
+    BruteForceMap brute;
+    Rng rng(5);
+    const MapPoint p{0.5F, 0.5F, 0.5F};
+    std::vector<MapPoint> pts = testing::UniformCloud(rng, 500, 2.0F);
+    pts.insert(pts.end(), 100, p);
+    for (PointMap* m : {static_cast<PointMap*>(&tree), static_cast<PointMap*>(&brute)}) {
+      m->Insert(pts.data(), pts.size());
+      const auto more = std::vector<MapPoint>(7, p);
+      m->Insert(more.data(), more.size());  // one at a time: copies hung off the blocks
+    }
+    ASSERT_EQ(tree.DeletePoints(&p, 1), 107U);
+    ASSERT_EQ(brute.DeletePoints(&p, 1), 107U);
+    for (int i = 0; i < 20; ++i) {
+      const MapPoint victim = pts[rng() % 500];
+      ASSERT_EQ(tree.DeletePoints(&victim, 1), brute.DeletePoints(&victim, 1));
+    }
+    tree.Sync();
+    EXPECT_EQ(tree.ValidSize(), brute.ValidSize());
+    EXPECT_TRUE(tree.CheckInvariants());
+    std::vector<Neighbor> got;
+    std::vector<Neighbor> want;
+    for (int i = 0; i < 50; ++i) {
+      const MapPoint q = testing::UniformPoint(rng, 2.0F);
+      tree.Knn(q, 5, 10.0F, got);
+      brute.Knn(q, 5, 10.0F, want);
+      ASSERT_TRUE(testing::SameNeighbors(got, want)) << "mode " << static_cast<int>(mode);
+    }
+  }
+}
+
+
 // Knn scans blocks (sub-trees built in pre-order) as arrays and walks only the nodes inserted
 // since ("escapes"). With rebuilds off the blocks of the first batch survive every later insert,
 // box delete (labels inside blocks) and point delete: answers must stay equal to brute force.

@@ -800,6 +800,13 @@ void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapP
       i += count == 1 ? 1U : node.pack();
       continue;
     }
+    // A bigger sub-tree inside the block is skipped whole when its box is beyond the bound (the
+    // block's root was tested by its parent). Its escapes hang below it, inside that box.
+    if (i > 0 && node.pack() >= kScanPruneMin &&
+        (node.invalid == node.size || node.BoxDist2To(q) > best.Bound())) {
+      i += node.pack();
+      continue;
+    }
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
     if ((node.axis_bits & kEscapeLeft) != 0) KnnEscape(node.left, q, best);
     if ((node.axis_bits & kEscapeRight) != 0) KnnEscape(node.right, q, best);

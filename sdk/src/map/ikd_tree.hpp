@@ -88,6 +88,9 @@ class IkdTree final : public PointMap {
   /// Blocks up to this size are scanned as arrays by Knn.
   static constexpr std::uint32_t kScanMaxSize = 16;
   static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
+  /// Sub-trees of at least this many nodes inside a scanned block are box-tested before they are
+  /// scanned (callgrind, demo 5-NN: 2 -2.8 %, 3 -3.1 %, 4 -2.5 %, 8 +1.4 % instructions).
+  static constexpr std::uint32_t kScanPruneMin = 3;
 
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);

@@ -32,10 +32,8 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
   b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
 }
 
-// Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
-// unchanged face could round it further out at every insert).
-void ExpandCode(IkdNode& node, const MapPoint& p) {
-  if (node.BoxContains(p)) return;  // the common case on the upper levels
+// The re-coding half of ExpandCode (out of line: the containment test is what most levels run).
+__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p) {
   const Box b = node.box();
   const float lo[3] = {b.min.x, b.min.y, b.min.z};
   const float hi[3] = {b.max.x, b.max.y, b.max.z};
@@ -45,6 +43,13 @@ void ExpandCode(IkdNode& node, const MapPoint& p) {
     if (v[a] < lo[a]) node.range.min[a] = EncodeLow(v[a], ref[a]);
     if (v[a] > hi[a]) node.range.max[a] = EncodeHigh(v[a], ref[a]);
   }
+}
+
+// Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
+// unchanged face could round it further out at every insert). Inline, so that a descent builds
+// the query's vector once for all its levels.
+inline void ExpandCode(IkdNode& node, const MapPoint& p) {
+  if (!node.BoxContains(p)) ExpandCodeFaces(node, p);  // contained: the common case up the tree
 }
 
 }  // namespace
@@ -375,8 +380,11 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   bool inside_job = false;
   std::uint32_t n = root;
   for (;;) {
-    if (recording_ && n == job_root_) log_.push_back({true, e, {}});
-    inside_job = inside_job || (JobActive() && n == job_root_);
+    // (job_root_ is nil unless a job is in flight: one comparison per level.)
+    if (n == job_root_) {
+      if (recording_) log_.push_back({true, e, {}});
+      inside_job = true;
+    }
     path_.push_back(n);
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);

@@ -32,10 +32,8 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
   b.max = {std::max(b.max.x, p.x), std::max(b.max.y, p.y), std::max(b.max.z, p.z)};
 }
 
-// Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
-// unchanged face could round it further out at every insert).
-void ExpandCode(IkdNode& node, const MapPoint& p) {
-  if (node.BoxContains(p)) return;  // the common case on the upper levels
+// The re-coding half of ExpandCode (out of line: the containment test is what most levels run).
+__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p) {
   const Box b = node.box();
   const float lo[3] = {b.min.x, b.min.y, b.min.z};
   const float hi[3] = {b.max.x, b.max.y, b.max.z};
@@ -45,6 +43,13 @@ void ExpandCode(IkdNode& node, const MapPoint& p) {
     if (v[a] < lo[a]) node.range.min[a] = EncodeLow(v[a], ref[a]);
     if (v[a] > hi[a]) node.range.max[a] = EncodeHigh(v[a], ref[a]);
   }
+}
+
+// Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
+// unchanged face could round it further out at every insert). Inline, so that a descent builds
+// the query's vector once for all its levels.
+inline void ExpandCode(IkdNode& node, const MapPoint& p) {
+  if (!node.BoxContains(p)) ExpandCodeFaces(node, p);  // contained: the common case up the tree
 }
 
 }  // namespace
@@ -309,7 +314,7 @@ void IkdTree::PollRebuild(bool wait) {
       InsertAt(fresh, op.entry);
     } else {
       std::size_t removed = 0;
-      DeleteRec(fresh, op.region, removed);
+      DeleteFrom(fresh, op.region, removed);
     }
   }
   path_.clear();
@@ -375,8 +380,11 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   bool inside_job = false;
   std::uint32_t n = root;
   for (;;) {
-    if (recording_ && n == job_root_) log_.push_back({true, e, {}});
-    inside_job = inside_job || (JobActive() && n == job_root_);
+    // (job_root_ is nil unless a job is in flight: one comparison per level.)
+    if (n == job_root_) {
+      if (recording_) log_.push_back({true, e, {}});
+      inside_job = true;
+    }
     path_.push_back(n);
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
@@ -448,12 +456,56 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   path_.pop_back();
 }
 
+// A point region ({p, p}, no cube or exception test) deletes what DeleteRec would, with the same
+// labels, counts and candidates, but tests each child before descending: of the ~45 nodes a
+// delete in the demo tree looks at, two thirds are children whose box misses the point.
+void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed) {
+  if (n == kNilNode) return;
+  IkdNode& node = pool_[n];
+  if (node.invalid == node.size) return;
+  const IkdNode::Relation rel = node.RelationTo(r.box);
+  if (!rel.intersects) return;
+  if (!r.use_only && rel.inside) {
+    removed += node.size - node.invalid;
+    MarkTreeDeleted(n);
+    return;
+  }
+  DeletePointRec(n, r, removed);
+}
+
+// The body of DeletePointAt for a node the point may be under (boxes are not re-coded: see
+// DeleteRec).
+void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed) {
+  IkdNode& node = pool_[n];
+  path_.push_back(n);
+  const std::size_t before = removed;
+  if ((node.flags & kNodeDeleted) == 0 && InBox(r.box, node.p) && (!r.use_only || node.id() == r.only)) {
+    node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
+    ++removed;
+  }
+  DeletePointAt(node.left, r, removed);
+  DeletePointAt(node.right, r, removed);
+  if (removed != before) {
+    node.invalid += static_cast<std::uint32_t>(removed - before);
+    NoteCandidate(n);
+  }
+  path_.pop_back();
+}
+
+void IkdTree::DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed) {
+  if (r.point_only) {
+    DeletePointAt(n, r, removed);
+  } else {
+    DeleteRec(n, r, removed);
+  }
+}
+
 std::size_t IkdTree::DeleteRegion(const Region& r) {
   if (JobActive()) log_.push_back({false, {}, r});
   path_.clear();
   candidate_.node = kNilNode;
   std::size_t removed = 0;
-  DeleteRec(root_, r, removed);
+  DeleteFrom(root_, r, removed);
   if (candidate_.node == kNilNode && root_ != kNilNode && removed > 0) {
     path_.assign(1, root_);  // the root itself may have been labelled whole
     NoteCandidate(root_);
@@ -507,14 +559,17 @@ void IkdTree::DownsampleCube(const CubeKey& key, float res, const MapEntry& best
   }
 }
 
-void IkdTree::RemoveEntry(const MapEntry& e) {
+// The region of exactly one stored point: e's id at e's position, boxes not re-coded.
+IkdTree::Region IkdTree::PointRegion(const MapEntry& e) {
   Region r;
   r.box = {e.p, e.p};
   r.only = e.id;
   r.use_only = true;
   r.point_only = true;
-  DeleteRegion(r);
+  return r;
 }
+
+void IkdTree::RemoveEntry(const MapEntry& e) { DeleteRegion(PointRegion(e)); }
 
 // The valid node holding e (its id at its position), with path_ = its ancestors and itself.
 std::uint32_t IkdTree::FindRec(std::uint32_t n, const MapEntry& e) {
@@ -549,12 +604,7 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     return false;
   }
   if (JobActive() && recording_ && std::find(path_.begin(), path_.end(), job_root_) != path_.end()) {
-    Region r;
-    r.box = {old.p, old.p};
-    r.only = old.id;
-    r.use_only = true;
-    r.point_only = true;
-    log_.push_back({false, {}, r});
+    log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], fresh.p);
@@ -756,6 +806,13 @@ void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapP
     const IkdNode& node = nodes[i];
     if ((node.flags & kNodeTreeDeleted) != 0) {
       i += count == 1 ? 1U : node.pack();
+      continue;
+    }
+    // A bigger sub-tree inside the block is skipped whole when its box is beyond the bound (the
+    // block's root was tested by its parent). Its escapes hang below it, inside that box.
+    if (i > 0 && node.pack() >= kScanPruneMin &&
+        (node.invalid == node.size || node.BoxDist2To(q) > best.Bound())) {
+      i += node.pack();
       continue;
     }
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());

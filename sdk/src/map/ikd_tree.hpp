@@ -69,7 +69,7 @@ class IkdTree final : public PointMap {
     bool use_cube = false;
     bool use_except = false;
     bool use_only = false;
-    bool point_only = false;  // a point-wise delete (DeletePoints): boxes are not re-coded
+    bool point_only = false;  // a point-wise delete (box {p, p}, no cube or except): boxes are not re-coded
   };
   /// One modification, recorded while a parallel rebuild runs, replayed onto its result.
   struct LoggedOp {
@@ -88,6 +88,9 @@ class IkdTree final : public PointMap {
   /// Blocks up to this size are scanned as arrays by Knn.
   static constexpr std::uint32_t kScanMaxSize = 16;
   static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
+  /// Sub-trees of at least this many nodes inside a scanned block are box-tested before they are
+  /// scanned (callgrind, demo 5-NN: 2 -2.8 %, 3 -3.1 %, 4 -2.5 %, 8 +1.4 % instructions).
+  static constexpr std::uint32_t kScanPruneMin = 3;
 
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);
@@ -95,6 +98,7 @@ class IkdTree final : public PointMap {
   void DownsampleCube(const CubeKey& key, float res, const MapEntry& best, const NearbyHint* hint);
   void InsertDownsampledBatch(const MapPoint* points, std::size_t count, float resolution,
                               const NearbyHint* hints);
+  static Region PointRegion(const MapEntry& e);
   void RemoveEntry(const MapEntry& e);
   bool ReplaceEntry(const MapEntry& old, const MapEntry& fresh);
   std::uint32_t FindRec(std::uint32_t n, const MapEntry& e);
@@ -103,6 +107,9 @@ class IkdTree final : public PointMap {
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
   void InsertAt(std::uint32_t& root, const MapEntry& e);
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
+  void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const;
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;

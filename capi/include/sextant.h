@@ -584,7 +584,7 @@ typedef struct sextant_odometry_result {
   uint32_t degenerate_position;
   uint32_t degenerate_rotation;     /**< unconstrained rotation directions (0-3), as degenerate_position */
   /** Wall-clock time the engine spent on this scan, ns (steady clock; diagnostics only, not
-   *  deterministic). */
+   *  deterministic; with overlap_map_insert the scan's own insert runs after it, in the background). */
   int64_t processing_ns;
   /** Bytes the map of map_points holds (its storage, counted by the map; the process RSS is
    *  above it by the allocator's slack and the engine's buffers: docs/architecture.md). */

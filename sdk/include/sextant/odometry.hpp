@@ -47,7 +47,7 @@ struct OdometryConfig {
   double plane_threshold = 0.1;       ///< m: every neighbour within this of the fitted plane
   double init_window = 1.0;           ///< s: still window for static initialization
   double gravity = 9.80665;           ///< m/s²: local gravity magnitude
-  int threads = 1;                    ///< worker threads for matching; results do not depend on it
+  int threads = 1;                    ///< threads for preprocessing and matching (the caller's among them); results do not depend on it
   /// With threads >= 2, scan k's cube move and map insert run on one more thread while the caller
   /// takes scan k's result and feeds scan k+1 (the engine waits for it before the map is read
   /// again): the same poses, covariances and map bits either way, only stage_times differ.
@@ -111,7 +111,7 @@ Status ValidateOdometryConfig(const OdometryConfig& config);
 struct ScanStageTimes {
   std::int64_t propagate_ns = 0;   ///< IMU propagation (or the constant-velocity prediction)
   std::int64_t preprocess_ns = 0;  ///< blind / decimation, deskew, voxel filter
-  std::int64_t update_ns = 0;      ///< iterated update with its matching
+  std::int64_t update_ns = 0;      ///< iterated update with its matching (and any wait for the previous insert)
   /// Local-map cube move and map insert; with overlap_map_insert only handing the insert over
   /// (its time then overlaps the caller's, and a wait for it lands in the next scan's update_ns).
   std::int64_t map_ns = 0;
@@ -194,7 +194,10 @@ struct OdometryCounters {
 
 /// The engine. Feed IMU samples and scans in time order (each stream on its own; scans are
 /// processed once IMU data covers their end time). Processing is synchronous, inside AddImu /
-/// AddScan, and deterministic: the same inputs give the same bits whatever `threads` is.
+/// AddScan (only the map insert may finish in the background: overlap_map_insert), and
+/// deterministic: the same inputs give the same bits whatever `threads` is. An error of an
+/// overlapped insert (out of memory) surfaces from the next call that waits for it (AddImu,
+/// AddScan, counters, MapPoints), so it is never lost while the engine is in use.
 /// Thread-safety: not thread-safe; one thread drives an instance. Instances are independent.
 class Odometry {
  public:

@@ -1,6 +1,6 @@
-// One job at a time on one background thread, started on first use. The engine's optional
-// overlapped map insert (EngineOptions::async_map_insert) runs there while the caller returns the
-// scan's pose and preprocesses the next scan; the caller waits before it touches the map again.
+// One job at a time on one background thread, started on first use. The engine's overlapped map
+// insert (OdometryConfig::overlap_map_insert) runs there while the caller returns the scan's pose
+// and preprocesses the next scan; the caller waits before it touches the map again.
 #pragma once
 
 #include <condition_variable>

@@ -189,7 +189,7 @@ class OdometryImpl final : public Odometry {
   preprocess::VoxelFilter voxel_filter_;  // filter_size_surf (adaptive_voxel off)
   preprocess::RingDecimator decimator_;
   preprocess::RangeImageConfig segmentation_;
-  estimator::WorkerPool pool_;  // the matcher's threads, started once
+  estimator::WorkerPool pool_;  // the preprocessor's and matcher's threads, started once
   estimator::ScanPreprocessor preprocessor_;  // on pool_: blind, decimation, deskew, voxel filter
   // overlap_map_insert: the insert running in the background, and the skip count it reports.
   mutable estimator::BackgroundJob insert_job_;

@@ -20,6 +20,9 @@ TEST(OdometryConfig, EveryKeyCanBeSetAndUnknownKeysAreRefused) {
   EXPECT_NE(bad.message().find("max_iteration"), std::string::npos);
   EXPECT_FALSE(SetOdometryOption(&c, "extrinsic_R", "1,0,0,0,1,0,0,0").ok());
   EXPECT_FALSE(SetOdometryOption(&c, "map_type", "octree").ok());
+  EXPECT_TRUE(c.overlap_map_insert);
+  EXPECT_TRUE(SetOdometryOption(&c, "overlap_map_insert", "false").ok());
+  EXPECT_FALSE(c.overlap_map_insert);
   // Every listed key is accepted by the setter (with a value valid for most keys).
   for (const std::string& key : OdometryOptionKeys()) {
     OdometryConfig fresh;
@@ -28,7 +31,7 @@ TEST(OdometryConfig, EveryKeyCanBeSetAndUnknownKeysAreRefused) {
                         : key == "map_type"    ? "ikd_tree"
                         : key == "extrinsic_est_en" || key == "lidar_only" || key == "adaptive_voxel" ||
                                   key == "range_image_filter" || key == "stability_weighting" ||
-                                  key == "degeneracy_remap"
+                                  key == "degeneracy_remap" || key == "overlap_map_insert"
                               ? "false"
                         : key == "degeneracy_ratio" ? "0.05"
                                                     : "5";

@@ -55,7 +55,7 @@ TEST_F(SyntheticRoom, TracksTheTruthWithinCentimetres) {
     }
     EXPECT_FALSE(r.diverged) << r.sequence << " " << r.divergence_reason;
     EXPECT_FALSE(r.rejected) << r.sequence;
-    EXPECT_GT(r.map_points, 0U);
+    EXPECT_EQ(r.map_points > 0U, !r.first_scan) << r.sequence;  // the map the scan was matched against
     const ScanStageTimes& st = r.stage_times;
     EXPECT_GT(st.total_ns, 0);
     EXPECT_LE(st.propagate_ns + st.preprocess_ns + st.update_ns + st.map_ns, st.total_ns);

@@ -79,6 +79,7 @@ TEST(OdometryConfigFile, EveryEngineKeyIsAcceptedFlatOrInASection) {
                                         key == "range_image_filter" || key == "stability_weighting" ||
                                         key == "degeneracy_remap"
                                     ? "true"
+                              : key == "overlap_map_insert" ? "false"
                                                           : "7";
     flat += key + ": " + value + "\n";
     nested += "  " + key + ": " + value + "\n";
@@ -92,6 +93,7 @@ TEST(OdometryConfigFile, EveryEngineKeyIsAcceptedFlatOrInASection) {
     EXPECT_EQ(c.max_iteration, 7);
     EXPECT_EQ(c.filter_size_surf, 7.0);
     EXPECT_EQ(c.map_type, "ivox");
+    EXPECT_FALSE(c.overlap_map_insert);
     EXPECT_EQ(c.extrinsic_T[2], 0.3);
     EXPECT_TRUE(c.extrinsic_est_en);
   }

@@ -94,10 +94,11 @@ fn odometry_over_a_recording_follows_the_motion() {
             assert_eq!(r.voxel_leaf, 0.3);
         }
     }
-    // The exported map is what the last result counted, finite, around the path.
+    // The exported map holds what the last result was matched against (map_points: before the
+    // last scan's insert) and that scan's points; finite, around the path.
     let map = odometry.map_points().unwrap();
     assert!(map.len() > 100, "{} map points", map.len());
-    assert_eq!(map.len() as u64, map_size);
+    assert!(map_size > 0 && map.len() as u64 >= map_size, "{} >= {}", map.len(), map_size);
     assert!(map.iter().all(|p| p.iter().all(|c| c.is_finite() && c.abs() < 1000.0)));
     assert!(poses.len() >= 10, "{} poses", poses.len());
     assert!(poses.windows(2).all(|w| w[0].0 < w[1].0));

@@ -135,14 +135,7 @@ void CheckHintedEqualsSearched(RebuildMode mode) {
   if (mode == RebuildMode::kParallel) {
     EXPECT_GT(hinted.Counters().rebuilds_parallel, 0U);
   }
-  std::vector<Neighbor> x;
-  std::vector<Neighbor> y;
-  for (int i = 0; i < 300; ++i) {
-    const MapPoint q = testing::UniformPoint(rng, 2.5F);
-    hinted.Knn(q, 5, 1.0F, x);
-    brute.Knn(q, 5, 1.0F, y);
-    ASSERT_TRUE(testing::SameNeighbors(x, y)) << i;
-  }
+  EXPECT_TRUE(testing::SameKnnAtRandomPoints(hinted, brute, rng, 300, 2.5F, 1.0F));
 }
 
 TEST(IkdHintedInsert, EqualsTheSearchedInsertWithParallelRebuilds) {

@@ -242,14 +242,7 @@ TEST(IkdTree, PointDeleteOfABlockOfCopiesMatchesBruteForce) {
     tree.Sync();
     EXPECT_EQ(tree.ValidSize(), brute.ValidSize());
     EXPECT_TRUE(tree.CheckInvariants());
-    std::vector<Neighbor> got;
-    std::vector<Neighbor> want;
-    for (int i = 0; i < 50; ++i) {
-      const MapPoint q = testing::UniformPoint(rng, 2.0F);
-      tree.Knn(q, 5, 10.0F, got);
-      brute.Knn(q, 5, 10.0F, want);
-      ASSERT_TRUE(testing::SameNeighbors(got, want)) << "mode " << static_cast<int>(mode);
-    }
+    EXPECT_TRUE(testing::SameKnnAtRandomPoints(tree, brute, rng, 50, 2.0F, 10.0F)) << "mode " << static_cast<int>(mode);
   }
 }
 

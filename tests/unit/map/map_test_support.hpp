@@ -78,6 +78,22 @@ inline ::testing::AssertionResult SameNeighbors(const std::vector<Neighbor>& a,
   return ::testing::AssertionFailure() << "got " << Describe(a) << "\nwant " << Describe(b);
 }
 
+/// 5-NN within max_dist at `queries` uniform points in ±half: `map` answers as `reference` does,
+/// bit for bit (the first differing query is reported).
+template <class MapA, class MapB>
+::testing::AssertionResult SameKnnAtRandomPoints(const MapA& map, const MapB& reference, Rng& rng, int queries,
+                                                 float half, float max_dist) {
+  std::vector<Neighbor> got;
+  std::vector<Neighbor> want;
+  for (int i = 0; i < queries; ++i) {
+    const MapPoint q = UniformPoint(rng, half);
+    map.Knn(q, 5, max_dist, got);
+    reference.Knn(q, 5, max_dist, want);
+    if (::testing::AssertionResult same = SameNeighbors(got, want); !same) return same << "\nat query " << i;
+  }
+  return ::testing::AssertionSuccess();
+}
+
 inline ::testing::AssertionResult SameEntries(const std::vector<MapEntry>& a,
                                               const std::vector<MapEntry>& b) {
   if (a.size() != b.size()) {

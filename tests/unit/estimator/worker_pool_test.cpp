@@ -96,7 +96,7 @@ TEST(WorkerPool, OneThreadRunsInline) {
   EXPECT_EQ(id, std::this_thread::get_id());
 }
 
-TEST(WorkerPool, AnExceptionInAWorkerReachesTheCallerAndThePoolKeepsWorking) {
+TEST(WorkerPool, AnExceptionInATaskReachesTheCallerAndThePoolKeepsWorking) {
   WorkerPool pool(2);
   EXPECT_THROW(pool.Run(2, [](std::size_t t) {
                  if (t == 1) throw std::runtime_error("task 1");

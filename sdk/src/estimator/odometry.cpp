@@ -193,8 +193,8 @@ class OdometryImpl final : public Odometry {
   estimator::ScanPreprocessor preprocessor_;  // on pool_: blind, decimation, deskew, voxel filter
   // overlap_map_insert: the insert running in the background, and the skip count it reports.
   mutable estimator::BackgroundJob insert_job_;
-  std::uint64_t async_skipped_ = 0;                // written by the job, read after its Wait
-  mutable std::uint64_t async_skipped_total_ = 0;  // folded in by FinishMapInsert
+  std::uint64_t insert_skipped_ = 0;                // written by the job, read after its Wait
+  mutable std::uint64_t insert_skipped_total_ = 0;  // folded in by FinishMapInsert
 
   bool initialized_ = false;
   double accel_scale_ = 1.0;
@@ -262,7 +262,7 @@ std::int64_t ElapsedNs(std::chrono::steady_clock::time_point from, std::chrono::
 OdometryCounters OdometryImpl::counters() const {
   FinishMapInsert();
   OdometryCounters c = counters_;
-  c.points_map_skipped += async_skipped_total_;
+  c.points_map_skipped += insert_skipped_total_;
   return c;
 }
 
@@ -270,7 +270,7 @@ OdometryCounters OdometryImpl::counters() const {
 void OdometryImpl::FinishMapInsert() const {
   if (!insert_job_.pending()) return;
   insert_job_.Wait();
-  async_skipped_total_ += async_skipped_;
+  insert_skipped_total_ += insert_skipped_;
 }
 
 void OdometryImpl::MapPoints(std::vector<float>* xyz) const {
@@ -596,7 +596,7 @@ std::uint64_t OdometryImpl::InsertIntoMap(const std::vector<Eigen::Vector3d>& po
 void OdometryImpl::StartMapInsert(std::vector<Eigen::Vector3d> points) {
   FinishMapInsert();
   insert_job_.Start([this, points = std::move(points), state = state_, nearby = std::move(nearby_)] {
-    async_skipped_ = InsertIntoMap(points, state, nearby);
+    insert_skipped_ = InsertIntoMap(points, state, nearby);
   });
   nearby_.clear();  // moved from: valid, emptied for the next scan
 }

@@ -441,16 +441,10 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
   }
   DeleteRec(node.left, r, removed);
   DeleteRec(node.right, r, removed);
-  // A point delete only counts: the box may stay (a box of more points than are left is still a
-  // correct, conservative bound; a rebuild tightens it) and one point barely shrinks it.
-  // A region delete re-codes it: a stale box would keep intersecting later deletes (the LIO
-  // workload's box deletes follow the pose) and searches.
+  // A region delete re-codes the box: a stale box would keep intersecting later deletes (the LIO
+  // workload's box deletes follow the pose) and searches. (Point regions go to DeletePointAt.)
   if (removed != before) {
-    if (r.point_only) {
-      node.invalid += static_cast<std::uint32_t>(removed - before);
-    } else {
-      Update(n);
-    }
+    Update(n);
     NoteCandidate(n);
   }
   path_.pop_back();
@@ -458,7 +452,9 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
 
 // A point region ({p, p}, no cube or exception test) deletes what DeleteRec would, with the same
 // labels, counts and candidates, but tests each child before descending: of the ~45 nodes a
-// delete in the demo tree looks at, two thirds are children whose box misses the point.
+// delete in the demo tree looks at, two thirds are children whose box misses the point. Its head
+// repeats DeleteRec's on purpose: one shared head cost the demo's point deletes +22 % instructions
+// (docs/benchmarks.md, session 8 review).
 void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed) {
   if (n == kNilNode) return;
   IkdNode& node = pool_[n];
@@ -473,8 +469,9 @@ void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& remov
   DeletePointRec(n, r, removed);
 }
 
-// The body of DeletePointAt for a node the point may be under (boxes are not re-coded: see
-// DeleteRec).
+// The body of DeletePointAt for a node the point may be under. A point delete only counts: the
+// box may stay (a box of more points than are left is still a correct, conservative bound; a
+// rebuild tightens it) and one point barely shrinks it, so Update's re-coding is saved.
 void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed) {
   IkdNode& node = pool_[n];
   path_.push_back(n);

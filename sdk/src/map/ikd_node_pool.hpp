@@ -85,6 +85,11 @@ struct Faces {
   __m128 lo;
   __m128 hi;
 };
+/// The node's point in lanes 0..2 (lane 3: 0).
+inline __m128 PointLanes(const char* node) {
+  const __m128 keep3 = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+  return _mm_and_ps(_mm_loadu_ps(reinterpret_cast<const float*>(node + 20)), keep3);
+}
 inline Faces DecodeFaces(const char* node) {
   const __m128i zero = _mm_setzero_si128();
   const __m128 keep3 = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));

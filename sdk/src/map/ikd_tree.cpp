@@ -81,11 +81,32 @@ void IkdTree::PushDownPath(const std::vector<std::uint32_t>& path) {
 }
 
 // AttributeUpdate of the paper; `range` covers valid points only, so searches prune harder.
+// With SSE2 the children's boxes are decoded, merged and re-coded three axes at a time (the
+// operand order of min / max is std::min's / std::max's, so the codes are the scalar form's).
 void IkdTree::Update(std::uint32_t n) {
   IkdNode& node = pool_[n];
   const bool deleted = (node.flags & kNodeDeleted) != 0;
   node.size = 1;
   node.invalid = deleted ? 1U : 0U;
+#if defined(__SSE2__)
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const __m128 p = ikd_simd::PointLanes(reinterpret_cast<const char*>(&node));
+  const __m128 empty_lo = _mm_set_ps(0.0F, kInf, kInf, kInf);
+  const __m128 empty_hi = _mm_set_ps(0.0F, -kInf, -kInf, -kInf);
+  __m128 lo = deleted ? empty_lo : p;
+  __m128 hi = deleted ? empty_hi : p;
+  for (std::uint32_t c : {node.left, node.right}) {
+    if (c == kNilNode) continue;
+    const IkdNode& child = pool_[c];
+    node.size += child.size;
+    node.invalid += child.invalid;
+    if (child.invalid == child.size) continue;
+    const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&child));
+    lo = _mm_min_ps(f.lo, lo);  // std::min(lo, f.lo): f.lo < lo ? f.lo : lo
+    hi = _mm_max_ps(f.hi, hi);  // std::max(hi, f.hi): hi < f.hi ? f.hi : hi
+  }
+  node.range = box_code_simd::EncodeFaces(lo, hi, p);
+#else
   Box range = deleted ? EmptyBox() : Box{node.p, node.p};
   for (std::uint32_t c : {node.left, node.right}) {
     if (c == kNilNode) continue;
@@ -95,6 +116,7 @@ void IkdTree::Update(std::uint32_t n) {
     if (child.invalid != child.size) Expand(range, child.box());
   }
   node.range = EncodeBox(range, node.p);
+#endif
 }
 
 bool IkdTree::Violates(const IkdNode& node) const {

@@ -99,6 +99,39 @@ TEST(IkdBoxCode, EmptyAndInfiniteBoxesSurvive) {
   EXPECT_GE(huge.max.x, big);
 }
 
+// EncodeBox (SSE2 when available) gives each face the code EncodeLow / EncodeHigh give it alone,
+// for faces near the reference, at random magnitudes, through it, and infinite ones.
+TEST(IkdBoxCode, EncodeBoxEqualsPerFaceForm) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  Rng rng(19);
+  auto coord = [&rng](float ref) {
+    switch (rng() % 5) {
+      case 0: return ref * testing::Uniform(rng, 0.5F, 2.0F);
+      case 1: return ref;
+      case 2: return (rng() & 1U) != 0 ? inf : -inf;
+      case 3: return ref + testing::Uniform(rng, -1.0F, 1.0F);
+      default: return RandomCoord(rng);
+    }
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const MapPoint ref{RandomCoord(rng), RandomCoord(rng), RandomCoord(rng)};
+    const float r[3] = {ref.x, ref.y, ref.z};
+    float lo[3];
+    float hi[3];
+    for (int a = 0; a < 3; ++a) {
+      const float u = coord(r[a]);
+      const float v = coord(r[a]);
+      lo[a] = std::min(u, v);
+      hi[a] = std::max(u, v);
+    }
+    const BoxCode c = EncodeBox({{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}, ref);
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(c.min[a], EncodeLow(lo[a], r[a])) << "i " << i << " axis " << a;
+      ASSERT_EQ(c.max[a], EncodeHigh(hi[a], r[a])) << "i " << i << " axis " << a;
+    }
+  }
+}
+
 // The node's (SSE2 when available) pruning distance, containment and box relation equal the scalar
 // forms on its decoded box bit for bit, for boxes of every size, empty ones, queries inside and out.
 TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {

@@ -4,12 +4,34 @@
 #include <cstddef>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sextant::map {
 namespace {
 
-float Coord(const MapPoint& p, std::uint8_t axis) { return axis == 0 ? p.x : (axis == 1 ? p.y : p.z); }
-
+// The widest extent's axis (ties: x, then y). With SSE2 the bounds of the three axes are kept in
+// one register (min / max operand order as std::min / std::max: the same floats).
 std::uint8_t WidestAxis(const MapEntry* first, const MapEntry* last) {
+#if defined(__SSE2__)
+  auto load = [](const MapPoint& p) {  // x, y, z, 0 (no read past the point)
+    return _mm_movelh_ps(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&p.x)),
+                         _mm_load_ss(&p.z));
+  };
+  __m128 lo = load(first->p);
+  __m128 hi = lo;
+  for (const MapEntry* e = first; e != last; ++e) {
+    const __m128 v = load(e->p);
+    lo = _mm_min_ps(v, lo);  // std::min(lo, v): v < lo ? v : lo
+    hi = _mm_max_ps(v, hi);  // std::max(hi, v): hi < v ? v : hi
+  }
+  alignas(16) float ext[4];
+  _mm_store_ps(ext, _mm_sub_ps(hi, lo));
+  const float ex = ext[0];
+  const float ey = ext[1];
+  const float ez = ext[2];
+#else
   MapPoint lo = first->p;
   MapPoint hi = first->p;
   for (const MapEntry* e = first; e != last; ++e) {
@@ -19,33 +41,59 @@ std::uint8_t WidestAxis(const MapEntry* first, const MapEntry* last) {
   const float ex = hi.x - lo.x;
   const float ey = hi.y - lo.y;
   const float ez = hi.z - lo.z;
+#endif
   if (ex >= ey && ex >= ez) return 0;
   return ey >= ez ? 1 : 2;
 }
 
-void BuildRange(MapEntry* base, std::uint8_t* axes, std::size_t a, std::size_t b) {
-  if (b - a <= 1) {
-    if (b > a) axes[a] = 0;
+// (coordinate on Axis, id) is a total order, so which points land on each side of a split is
+// fully determined, and so is the whole balanced order, whatever selection algorithm is used.
+template <int Axis>
+struct AxisLess {
+  bool operator()(const MapEntry& l, const MapEntry& r) const {
+    const float cl = Axis == 0 ? l.p.x : (Axis == 1 ? l.p.y : l.p.z);
+    const float cr = Axis == 0 ? r.p.x : (Axis == 1 ? r.p.y : r.p.z);
+    return cl != cr ? cl < cr : l.id < r.id;
+  }
+};
+
+// Puts the (n / 2)-th of [first, first + n) in the total order at first + n / 2, the smaller ones
+// before it. Two or three entries (half the calls of a small rebuild) are ordered directly.
+template <int Axis>
+void SelectMedian(MapEntry* first, std::size_t n) {
+  const AxisLess<Axis> less;
+  if (n <= 3) {
+    if (less(first[1], first[0])) std::swap(first[0], first[1]);
+    if (n == 3 && less(first[2], first[1])) {
+      std::swap(first[1], first[2]);
+      if (less(first[1], first[0])) std::swap(first[0], first[1]);
+    }
     return;
   }
+  std::nth_element(first, first + n / 2, first + n, less);
+}
+
+// Ranges of fewer than two entries are leaves: their axis stays 0 (BuildBalancedOrder's fill).
+void BuildRange(MapEntry* base, std::uint8_t* axes, std::size_t a, std::size_t b) {
   const std::size_t mid = a + (b - a) / 2;
   const std::uint8_t axis = WidestAxis(base + a, base + b);
-  // (coordinate, id) is a total order, so which points land on each side is fully determined.
-  std::nth_element(base + a, base + mid, base + b, [axis](const MapEntry& l, const MapEntry& r) {
-    const float cl = Coord(l.p, axis);
-    const float cr = Coord(r.p, axis);
-    return cl != cr ? cl < cr : l.id < r.id;
-  });
+  if (axis == 0) {
+    SelectMedian<0>(base + a, b - a);
+  } else if (axis == 1) {
+    SelectMedian<1>(base + a, b - a);
+  } else {
+    SelectMedian<2>(base + a, b - a);
+  }
   axes[mid] = axis;
-  BuildRange(base, axes, a, mid);
-  BuildRange(base, axes, mid + 1, b);
+  if (mid - a >= 2) BuildRange(base, axes, a, mid);
+  if (b - mid - 1 >= 2) BuildRange(base, axes, mid + 1, b);
 }
 
 }  // namespace
 
 void BuildBalancedOrder(std::vector<MapEntry>& entries, std::vector<std::uint8_t>& axes) {
   axes.assign(entries.size(), 0);
-  if (!entries.empty()) BuildRange(entries.data(), axes.data(), 0, entries.size());
+  if (entries.size() >= 2) BuildRange(entries.data(), axes.data(), 0, entries.size());
 }
 
 RebuildWorker::~RebuildWorker() {

@@ -151,24 +151,27 @@ void IkdTree::NoteCandidate(std::uint32_t n) {
 
 // ---------------------------------------------------------------- building and rebuilding
 
-// Builds [a, b) of a balanced order into `first` .. `first` + (b - a) - 1 in pre-order: every
-// sub-tree is a block (see kPackShift).
+// Builds [a, b) (non-empty) of a balanced order into `first` .. `first` + (b - a) - 1 in
+// pre-order: every sub-tree is a block (see kPackShift). A leaf (half the nodes) is written whole:
+// its box is {p, p}, so it needs no Update.
 std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
                                      const std::vector<std::uint8_t>& axes, std::size_t a,
                                      std::size_t b, std::uint32_t first) {
-  if (a >= b) return kNilNode;
   const std::size_t mid = a + (b - a) / 2;
-  const auto left_count = static_cast<std::uint32_t>(mid - a);
-  const std::uint32_t l = MaterializeAt(e, axes, a, mid, first + 1);
-  const std::uint32_t r = MaterializeAt(e, axes, mid + 1, b, first + 1 + left_count);
   IkdNode& node = pool_[first];
   node = IkdNode{};
   node.p = e[mid].p;
   node.set_id(e[mid].id);
   node.axis_bits = axes[mid];
   node.set_pack(static_cast<std::uint32_t>(b - a));
-  node.left = l;
-  node.right = r;
+  if (b - a == 1) {
+    node.range = PointBoxCode();
+    return first;
+  }
+  node.left = MaterializeAt(e, axes, a, mid, first + 1);  // (b - a >= 2: mid > a)
+  if (mid + 1 < b) {
+    node.right = MaterializeAt(e, axes, mid + 1, b, first + 1 + static_cast<std::uint32_t>(mid - a));
+  }
   Update(first);
   return first;
 }
@@ -381,7 +384,7 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   IkdNode& leaf = pool_[i];
   leaf = IkdNode{};
   leaf.p = e.p;
-  leaf.range = EncodeBox({e.p, e.p}, e.p);
+  leaf.range = PointBoxCode();  // EncodeBox({e.p, e.p}, e.p)
   leaf.set_id(e.id);
   leaf.axis_bits = axis;
   leaf.set_pack(1);  // one node is trivially a block

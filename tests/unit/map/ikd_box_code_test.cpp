@@ -69,8 +69,15 @@ TEST(IkdBoxCode, DecodedBoxContainsTheBoxAndIsTight) {
 TEST(IkdBoxCode, FaceThroughTheReferenceIsExact) {
   Rng rng(3);
   for (int i = 0; i < 1000; ++i) {
-    const MapPoint p = testing::UniformPoint(rng, 1000.0F);
-    const Box b = DecodeBox(EncodeBox({p, p}, p), p);
+    MapPoint p = testing::UniformPoint(rng, 1000.0F);
+    if (i == 0) p = {0.0F, -0.0F, std::numeric_limits<float>::max()};
+    const BoxCode c = EncodeBox({p, p}, p);
+    const BoxCode zero = PointBoxCode();  // what the tree writes for a leaf instead
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(c.min[a], zero.min[a]);
+      EXPECT_EQ(c.max[a], zero.max[a]);
+    }
+    const Box b = DecodeBox(c, p);
     EXPECT_EQ(b.min.x, p.x);
     EXPECT_EQ(b.min.y, p.y);
     EXPECT_EQ(b.min.z, p.z);

@@ -33,23 +33,45 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
 }
 
 // The re-coding half of ExpandCode (out of line: the containment test is what most levels run).
-__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p) {
-  const Box b = node.box();
-  const float lo[3] = {b.min.x, b.min.y, b.min.z};
-  const float hi[3] = {b.max.x, b.max.y, b.max.z};
+// Only the faces in the masks (bit a: axis a) move; the others are not re-coded.
+__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p, int below, int above) {
   const float v[3] = {p.x, p.y, p.z};
   const float ref[3] = {node.p.x, node.p.y, node.p.z};
   for (std::size_t a = 0; a < 3; ++a) {
-    if (v[a] < lo[a]) node.range.min[a] = EncodeLow(v[a], ref[a]);
-    if (v[a] > hi[a]) node.range.max[a] = EncodeHigh(v[a], ref[a]);
+    if ((below & (1 << a)) != 0) node.range.min[a] = EncodeLow(v[a], ref[a]);
+    if ((above & (1 << a)) != 0) node.range.max[a] = EncodeHigh(v[a], ref[a]);
   }
 }
 
+// A descent's point, with SSE2 also in lanes 0..2 (lane 3: 0): built once for all its levels, in
+// registers (a reference to the caller's entry would be re-read after every store to a node).
+struct DescentPoint {
+  explicit DescentPoint(const MapPoint& q) : p(q) {
+#if defined(__SSE2__)
+    v = _mm_set_ps(0.0F, q.z, q.y, q.x);
+#endif
+  }
+  MapPoint p;
+#if defined(__SSE2__)
+  __m128 v;
+#endif
+};
+
 // Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
-// unchanged face could round it further out at every insert). Inline, so that a descent builds
-// the query's vector once for all its levels.
-inline void ExpandCode(IkdNode& node, const MapPoint& p) {
-  if (!node.BoxContains(p)) ExpandCodeFaces(node, p);  // contained: the common case up the tree
+// unchanged face could round it further out at every insert). Inline: most levels only test
+// containment; with SSE2 the faces p lies beyond come as two masks of one decode.
+inline void ExpandCode(IkdNode& node, const DescentPoint& q) {
+#if defined(__SSE2__)
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&node));
+  const int below = _mm_movemask_ps(_mm_cmplt_ps(q.v, f.lo));  // lane 3: 0 vs 0, never beyond
+  const int above = _mm_movemask_ps(_mm_cmpgt_ps(q.v, f.hi));
+#else
+  const MapPoint& p = q.p;
+  const Box b = node.box();
+  const int below = (p.x < b.min.x ? 1 : 0) | (p.y < b.min.y ? 2 : 0) | (p.z < b.min.z ? 4 : 0);
+  const int above = (p.x > b.max.x ? 1 : 0) | (p.y > b.max.y ? 2 : 0) | (p.z > b.max.z ? 4 : 0);
+#endif
+  if ((below | above) != 0) ExpandCodeFaces(node, q.p, below, above);  // contained: the common case
 }
 
 }  // namespace
@@ -403,6 +425,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   }
   bool check = recording_ && config_.rebuild_mode != RebuildMode::kNone;
   bool inside_job = false;
+  const DescentPoint q(e.p);
   std::uint32_t n = root;
   for (;;) {
     // (job_root_ is nil unless a job is in flight: one comparison per level.)
@@ -414,8 +437,8 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
     IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
-    ExpandCode(node, e.p);
-    const bool left = Coord(e.p, node.axis()) < Coord(node.p, node.axis());
+    ExpandCode(node, q);
+    const bool left = Coord(q.p, node.axis()) < Coord(node.p, node.axis());
     const std::uint32_t child = left ? node.left : node.right;
     check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
     if (check) {
@@ -629,7 +652,8 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
-  for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], fresh.p);
+  const DescentPoint q(fresh.p);
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], q);
   IkdNode& node = pool_[n];
   Box b = node.box();
   ExpandByPoint(b, fresh.p);

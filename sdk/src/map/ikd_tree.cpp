@@ -1,6 +1,7 @@
 #include "map/ikd_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -76,7 +77,17 @@ inline void ExpandCode(IkdNode& node, const DescentPoint& q) {
 
 }  // namespace
 
-IkdTree::IkdTree(const IkdTreeConfig& config) : config_(config) {}
+std::uint64_t IkdAlphaFilter(float alpha) {
+  const double a = static_cast<double>(alpha);
+  if (!(a >= 0.0 && a <= 2048.0)) return 0;
+  // (two roundings of at most 2^-53 each: still below alpha * (1 - 2^-31))
+  return static_cast<std::uint64_t>(std::floor(a * (1.0 - 0x1p-30) * 0x1p20));
+}
+
+IkdTree::IkdTree(const IkdTreeConfig& config)
+    : config_(config),
+      balance_filter_(IkdAlphaFilter(config.alpha_balance)),
+      delete_filter_(IkdAlphaFilter(config.alpha_delete)) {}
 
 IkdTree::~IkdTree() = default;
 
@@ -427,6 +438,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   bool inside_job = false;
   const DescentPoint q(e.p);
   std::uint32_t n = root;
+  IkdNode* np = &pool_[n];  // chunked pool: addresses survive the allocations below
   for (;;) {
     // (job_root_ is nil unless a job is in flight: one comparison per level.)
     if (n == job_root_) {
@@ -434,15 +446,16 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       inside_job = true;
     }
     path_.push_back(n);
-    IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
+    IkdNode& node = *np;
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
     ExpandCode(node, q);
     const bool left = Coord(q.p, node.axis()) < Coord(node.p, node.axis());
     const std::uint32_t child = left ? node.left : node.right;
+    IkdNode* const next = child == kNilNode ? nullptr : &pool_[child];  // looked up once
     check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
     if (check) {
-      const std::uint32_t on_path = child == kNilNode ? 1U : pool_[child].size + 1U;
+      const std::uint32_t on_path = next == nullptr ? 1U : next->size + 1U;
       const std::uint32_t other = node.size - 1U - on_path;
       if (ViolatesSizes(node, std::max(on_path, other)) && Actionable(node, inside_job)) {
         candidate_.node = n;
@@ -458,6 +471,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       return;
     }
     n = child;
+    np = next;
   }
 }
 

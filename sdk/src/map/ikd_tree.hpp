@@ -14,6 +14,14 @@
 
 namespace sextant::map {
 
+/// Fixed-point bits of IkdAlphaFilter.
+inline constexpr int kIkdAlphaFilterBits = 20;
+/// alpha in units of 2^-kIkdAlphaFilterBits, rounded down from alpha * (1 - 2^-30): for integers
+/// x, y below 2^32, (x << kIkdAlphaFilterBits) < filter * y proves double(x) < double(alpha) *
+/// double(y) (that product is at most 2^-53 relative below the exact one), the balance criteria's
+/// test. 0 (no filter) for alpha outside [0, 2048], where the products could overflow.
+std::uint64_t IkdAlphaFilter(float alpha);
+
 /// The ikd-Tree. Exact: every search equals the brute-force answer bit for bit, so results depend
 /// only on the operation sequence, never on the tree's shape or on when rebuilds finish.
 ///
@@ -138,14 +146,20 @@ class IkdTree final : public PointMap {
   void MarkTreeDeleted(std::uint32_t n);
   bool Violates(const IkdNode& node) const;
   /// alpha-balanced (given the bigger child's size) or alpha-deleted. Inline: once per path level.
+  /// Almost every node on a path is far from both criteria: an integer test proves that first.
   bool ViolatesSizes(const IkdNode& node, std::uint32_t bigger_child) const {
     if (node.size < config_.balance_min_size) return false;
+    if ((std::uint64_t{bigger_child} << kFilterBits) < balance_filter_ * (node.size - 1U) &&
+        (std::uint64_t{node.invalid} << kFilterBits) < delete_filter_ * node.size) {
+      return false;
+    }
     const double size = static_cast<double>(node.size);
     const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
     const double deleted = static_cast<double>(config_.alpha_delete) * size;
     return static_cast<double>(bigger_child) >= balance ||
            static_cast<double>(node.invalid) >= deleted;
   }
+  static constexpr int kFilterBits = kIkdAlphaFilterBits;
   void NoteCandidate(std::uint32_t n);
   bool Actionable(const IkdNode& node, bool inside_job) const;
 
@@ -169,6 +183,8 @@ class IkdTree final : public PointMap {
   bool JobActive() const { return job_ != nullptr; }
 
   IkdTreeConfig config_;
+  std::uint64_t balance_filter_ = 0;  // IkdAlphaFilter(alpha_balance)
+  std::uint64_t delete_filter_ = 0;   // IkdAlphaFilter(alpha_delete)
   IkdNodePool pool_;
   std::size_t next_compaction_free_ = 0;  // free slots needed before the next compaction
   std::uint32_t root_ = kNilNode;

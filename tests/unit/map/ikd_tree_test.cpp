@@ -83,6 +83,28 @@ TEST(IkdTree, RebuildTimingNeverChangesQueryResults) {
               queries, static_cast<unsigned long long>(parallel.Counters().rebuilds_parallel));
 }
 
+// The integer pre-test of the balance criteria only ever answers "below" when the double test
+// does: x, y near the boundary x = alpha * y, for the default alphas and random ones.
+TEST(IkdTree, AlphaFilterNeverContradictsTheDoubleTest) {
+  Rng rng(23);
+  const float alphas[] = {0.6F, 0.5F, 0.0F, 1.0F, 0.7F, 0.99F, 1e-6F, 3.0F};
+  for (int i = 0; i < 400000; ++i) {
+    const float alpha = i < 8 * 1000 ? alphas[i % 8] : testing::Uniform(rng, 0.0F, 2.0F);
+    const std::uint64_t filter = IkdAlphaFilter(alpha);
+    const auto y = static_cast<std::uint32_t>(rng() >> (32 + rng() % 32));
+    const double bound = static_cast<double>(alpha) * static_cast<double>(y);
+    const double near = std::floor(bound) + static_cast<double>(static_cast<int>(rng() % 5) - 2);
+    if (!(near >= 0.0 && near < 4294967296.0)) continue;
+    const auto x = static_cast<std::uint32_t>(near);
+    if ((std::uint64_t{x} << kIkdAlphaFilterBits) < filter * y) {
+      ASSERT_LT(static_cast<double>(x), bound) << "alpha " << alpha << " x " << x << " y " << y;
+    }
+  }
+  EXPECT_EQ(IkdAlphaFilter(-0.1F), 0U);
+  EXPECT_EQ(IkdAlphaFilter(std::nanf("")), 0U);
+  EXPECT_GT(IkdAlphaFilter(0.6F), 0U);  // the default alphas are filtered
+}
+
 TEST(IkdTree, BalanceCriteriaBoundTheHeight) {
   IkdTree tree(Mode(RebuildMode::kInline));
   std::vector<MapPoint> sorted;

@@ -152,14 +152,14 @@ void IkdTree::Update(std::uint32_t n) {
 #endif
 }
 
-bool IkdTree::Violates(const IkdNode& node) const {
-  if (node.size < config_.balance_min_size) return false;
-  const std::uint32_t ls = node.left == kNilNode ? 0U : pool_[node.left].size;
-  const std::uint32_t rs = node.right == kNilNode ? 0U : pool_[node.right].size;
-  return ViolatesSizes(node, std::max(ls, rs));
+bool IkdTree::ViolatesExact(const IkdNode& node, std::uint32_t bigger_child) const {
+  const double size = static_cast<double>(node.size);
+  const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
+  const double deleted = static_cast<double>(config_.alpha_delete) * size;
+  return static_cast<double>(bigger_child) >= balance ||
+         static_cast<double>(node.invalid) >= deleted;
 }
 
-// alpha-balanced (given the bigger child's size) or alpha-deleted.
 // Whether a violating sub-tree can be rebuilt now: never inside (or above) the sub-tree that the
 // worker is rebuilding, and only one parallel rebuild at a time.
 bool IkdTree::Actionable(const IkdNode& node, bool inside_job) const {
@@ -169,11 +169,10 @@ bool IkdTree::Actionable(const IkdNode& node, bool inside_job) const {
   return !inside_job && node.size < config_.rebuild_parallel_min;
 }
 
-// Called bottom-up while a primitive unwinds: the last actionable violator noted is the highest.
-void IkdTree::NoteCandidate(std::uint32_t n) {
-  if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
+// Called (through NoteCandidate) bottom-up while a primitive unwinds: the last actionable
+// violator noted is the highest.
+void IkdTree::NoteViolator(std::uint32_t n) {
   const IkdNode& node = pool_[n];
-  if (!Violates(node)) return;
   const bool inside_job =
       JobActive() && std::find(path_.begin(), path_.end(), job_root_) != path_.end();
   if (!Actionable(node, inside_job)) return;

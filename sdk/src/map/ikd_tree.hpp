@@ -144,7 +144,6 @@ class IkdTree final : public PointMap {
   void Update(std::uint32_t n);
   void PushDown(std::uint32_t n);
   void MarkTreeDeleted(std::uint32_t n);
-  bool Violates(const IkdNode& node) const;
   /// alpha-balanced (given the bigger child's size) or alpha-deleted. Inline: once per path level.
   /// Almost every node on a path is far from both criteria: an integer test proves that first.
   bool ViolatesSizes(const IkdNode& node, std::uint32_t bigger_child) const {
@@ -153,14 +152,25 @@ class IkdTree final : public PointMap {
         (std::uint64_t{node.invalid} << kFilterBits) < delete_filter_ * node.size) {
       return false;
     }
-    const double size = static_cast<double>(node.size);
-    const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
-    const double deleted = static_cast<double>(config_.alpha_delete) * size;
-    return static_cast<double>(bigger_child) >= balance ||
-           static_cast<double>(node.invalid) >= deleted;
+    return ViolatesExact(node, bigger_child);
   }
+  /// The criteria in double, as the paper states them (the rare nodes the filter leaves).
+  bool ViolatesExact(const IkdNode& node, std::uint32_t bigger_child) const;
   static constexpr int kFilterBits = kIkdAlphaFilterBits;
-  void NoteCandidate(std::uint32_t n);
+  /// ViolatesSizes with the children's sizes read. Inline: once per level of a delete's path.
+  bool Violates(const IkdNode& node) const {
+    if (node.size < config_.balance_min_size) return false;
+    const std::uint32_t ls = node.left == kNilNode ? 0U : pool_[node.left].size;
+    const std::uint32_t rs = node.right == kNilNode ? 0U : pool_[node.right].size;
+    return ViolatesSizes(node, ls > rs ? ls : rs);
+  }
+  /// Notes n as the candidate if it violates a criterion and can be rebuilt now. Inline: the
+  /// first tests are all that nearly every call runs.
+  void NoteCandidate(std::uint32_t n) {
+    if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
+    if (Violates(pool_[n])) NoteViolator(n);
+  }
+  void NoteViolator(std::uint32_t n);
   bool Actionable(const IkdNode& node, bool inside_job) const;
 
   // Rebuilding.

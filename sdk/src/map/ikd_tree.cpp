@@ -294,12 +294,12 @@ void IkdTree::FreeRec(std::uint32_t n) {
 }
 
 // Hands the sub-tree's slots to the next Materialize, so its replacement takes them (the caller
-// holds the points). Ancestors are pushed down first so that their counters are exact
-// when AttachSubtree recomputes them. Returns the link that held old_root (now nil): pool
-// addresses never move and an ancestor's chunk is never released, so it stays valid.
+// holds the points). The caller has pushed the ancestors down (PushDownPath) so that their
+// counters are exact when AttachSubtree recomputes them. Returns the link that held old_root
+// (now nil): pool addresses never move and an ancestor's chunk is never released, so it stays
+// valid.
 std::uint32_t* IkdTree::DetachSubtree(const std::vector<std::uint32_t>& path,
                                       std::uint32_t old_root) {
-  PushDownPath(path);
   std::uint32_t* link = &root_;
   if (!path.empty()) {
     IkdNode& parent = pool_[path.back()];
@@ -363,6 +363,7 @@ void IkdTree::PollRebuild(bool wait) {
   const std::vector<std::uint32_t> path = std::move(job_path_);
   job_path_.clear();
   recording_ = false;
+  PushDownPath(path);
   std::uint32_t* link = DetachSubtree(path, old_root);
   std::uint32_t fresh = Materialize(job->entries, job->axes);
   for (const LoggedOp& op : log_) {
@@ -392,8 +393,8 @@ void IkdTree::MaybeRebalance() {
   if (candidate_.node == kNilNode) return;
   const std::uint32_t n = candidate_.node;
   candidate_.node = kNilNode;
-  const std::vector<std::uint32_t> path = std::move(candidate_.path);
-  candidate_.path.clear();
+  // (Used in place: neither rebuild notes candidates, and the vector keeps its capacity.)
+  const std::vector<std::uint32_t>& path = candidate_.path;
   const IkdNode& node = pool_[n];
   // A sub-tree with nothing valid left is just freed: no point in handing it to the worker.
   if (config_.rebuild_mode == RebuildMode::kInline || node.size < config_.rebuild_parallel_min ||
@@ -402,6 +403,7 @@ void IkdTree::MaybeRebalance() {
   } else if (!JobActive()) {
     SpawnRebuild(n, path);
   }
+  candidate_.path.clear();
 }
 
 void IkdTree::Sync() {
@@ -444,7 +446,6 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       if (recording_) log_.push_back({true, e, {}});
       inside_job = true;
     }
-    path_.push_back(n);
     IkdNode& node = *np;
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
@@ -458,7 +459,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       const std::uint32_t other = node.size - 1U - on_path;
       if (ViolatesSizes(node, std::max(on_path, other)) && Actionable(node, inside_job)) {
         candidate_.node = n;
-        candidate_.path.assign(path_.begin(), path_.end() - 1);
+        DescentPath(root, n, q.p, candidate_.path);
         candidate_.inside_job = inside_job;
         check = false;
       }
@@ -471,6 +472,18 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
     }
     n = child;
     np = next;
+  }
+}
+
+// The ancestors of n on p's descent from root, root first: an insert only needs them for the rare
+// violator it notes, so it walks the few levels again instead of recording every path.
+void IkdTree::DescentPath(std::uint32_t root, std::uint32_t n, const MapPoint& p,
+                          std::vector<std::uint32_t>& out) const {
+  out.clear();
+  for (std::uint32_t c = root; c != n;) {
+    out.push_back(c);
+    const IkdNode& node = pool_[c];
+    c = Coord(p, node.axis()) < Coord(node.p, node.axis()) ? node.left : node.right;
   }
 }
 

@@ -114,6 +114,8 @@ class IkdTree final : public PointMap {
   // Recursions.
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
   void InsertAt(std::uint32_t& root, const MapEntry& e);
+  void DescentPath(std::uint32_t root, std::uint32_t n, const MapPoint& p,
+                   std::vector<std::uint32_t>& out) const;
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);

@@ -189,6 +189,7 @@ class IkdTree final : public PointMap {
   void MaybeCompact();
   std::uint32_t PruneRec(std::uint32_t n);
   std::uint32_t RelocateRec(std::uint32_t n);
+  void RelocateChildren(std::uint32_t i, std::uint8_t which);
   std::uint32_t MoveNode(std::uint32_t n);
   std::uint32_t MoveBlock(std::uint32_t n, std::uint32_t pack);
   std::uint32_t CopyUnitRec(std::uint32_t n, std::uint32_t& next);

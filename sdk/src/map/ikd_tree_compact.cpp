@@ -55,6 +55,12 @@ std::uint32_t IkdTree::PruneRec(std::uint32_t n) {
   for (std::uint32_t* link : {&node.left, &node.right}) {
     if (*link == kNilNode) continue;
     const bool in_block = *link > n && *link < end;
+    const IkdNode& child = pool_[*link];
+    if (child.invalid == 0) {  // nothing deleted below: kept whole (PruneRec's early return)
+      broken = broken || (in_block && child.pack() == 0);
+      node.size += child.size;
+      continue;
+    }
     const std::uint32_t kept = PruneRec(*link);
     if (kept == kNilNode) {
       node.axis_bits = static_cast<std::uint8_t>(
@@ -92,20 +98,33 @@ std::uint32_t IkdTree::MoveBlock(std::uint32_t n, std::uint32_t pack) {
   return to;
 }
 
-// Pre-order into [next, ...): every sub-tree of the copy is a block, escapes are absorbed.
+// Pre-order of n's sub-tree (n not nil) into [next, ...): every sub-tree of the copy is a block,
+// escapes are absorbed. The originals are freed as they are left, in FreeRec's order (children
+// first), so the pool ends as copying and then FreeRec left it.
 std::uint32_t IkdTree::CopyUnitRec(std::uint32_t n, std::uint32_t& next) {
-  if (n == kNilNode) return kNilNode;
   const std::uint32_t i = next++;
-  const IkdNode src = pool_[n];
-  const std::uint32_t l = CopyUnitRec(src.left, next);
-  const std::uint32_t r = CopyUnitRec(src.right, next);
-  IkdNode& dst = pool_[i];
-  dst = src;
+  IkdNode& dst = pool_[i];  // (a fresh slot: the recursion below writes others only)
+  dst = pool_[n];
+  const std::uint32_t l = dst.left == kNilNode ? kNilNode : CopyUnitRec(dst.left, next);
+  const std::uint32_t r = dst.right == kNilNode ? kNilNode : CopyUnitRec(dst.right, next);
   dst.left = l;
   dst.right = r;
-  dst.axis_bits = src.axis();
-  dst.set_pack(src.size);
+  dst.axis_bits = dst.axis();
+  dst.set_pack(dst.size);
+  pool_.Free(n);
   return i;
+}
+
+// RelocateRec on node i's children named in `which` (escape bits), relinked to their new indices.
+void IkdTree::RelocateChildren(std::uint32_t i, std::uint8_t which) {
+  if ((which & kEscapeLeft) != 0 && pool_[i].left != kNilNode) {
+    const std::uint32_t moved = RelocateRec(pool_[i].left);
+    pool_[i].left = moved;
+  }
+  if ((which & kEscapeRight) != 0 && pool_[i].right != kNilNode) {
+    const std::uint32_t moved = RelocateRec(pool_[i].right);
+    pool_[i].right = moved;
+  }
 }
 
 // Moves whatever lies in a victim chunk; returns n's new index. Reached only through links from
@@ -116,18 +135,24 @@ std::uint32_t IkdTree::RelocateRec(std::uint32_t n) {
   if (pool_.IsVictim(n) && pack != 0 && pool_[n].size <= kPackMax) {
     // The whole sub-tree (block and escapes) fits one block: re-pack it, as a build would.
     std::uint32_t next = pool_.AllocRun(pool_[n].size);
-    const std::uint32_t copy = CopyUnitRec(n, next);
-    FreeRec(n);
-    return copy;
+    return CopyUnitRec(n, next);  // (frees the originals)
   }
   if (pool_.IsVictim(n)) n = pack == 0 ? MoveNode(n) : MoveBlock(n, pack);
-  const std::uint32_t end = n + std::max(pack, 1U);
-  for (std::uint32_t i = n; i < end; ++i) {
-    for (const bool left : {true, false}) {
-      const std::uint32_t c = left ? pool_[i].left : pool_[i].right;
-      if (c == kNilNode || (c > i && c < end)) continue;  // in-block: moved with the block
-      const std::uint32_t moved = RelocateRec(c);
-      (left ? pool_[i].left : pool_[i].right) = moved;
+  // A node outside any block has only separate children. Inside a block the escape bits mark
+  // exactly the children outside it (CheckPacked); in-block ones moved with the block. A block
+  // inside one chunk is read as an array: one byte per node, no chunk lookup.
+  if (pack == 0) {
+    RelocateChildren(n, kEscapeLeft | kEscapeRight);
+  } else if (IkdNodePool::OneChunk(n, pack)) {
+    const IkdNode* const block = &pool_[n];
+    for (std::uint32_t k = 0; k < pack; ++k) {
+      const std::uint8_t outside = block[k].axis_bits & (kEscapeLeft | kEscapeRight);
+      if (outside != 0) RelocateChildren(n + k, outside);
+    }
+  } else {
+    for (std::uint32_t i = n; i < n + pack; ++i) {
+      const std::uint8_t outside = pool_[i].axis_bits & (kEscapeLeft | kEscapeRight);
+      if (outside != 0) RelocateChildren(i, outside);
     }
   }
   return n;

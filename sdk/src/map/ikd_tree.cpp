@@ -1,6 +1,7 @@
 #include "map/ikd_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -33,28 +34,60 @@ void ExpandByPoint(Box& b, const MapPoint& p) {
 }
 
 // The re-coding half of ExpandCode (out of line: the containment test is what most levels run).
-__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p) {
-  const Box b = node.box();
-  const float lo[3] = {b.min.x, b.min.y, b.min.z};
-  const float hi[3] = {b.max.x, b.max.y, b.max.z};
+// Only the faces in the masks (bit a: axis a) move; the others are not re-coded.
+__attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p, int below, int above) {
   const float v[3] = {p.x, p.y, p.z};
   const float ref[3] = {node.p.x, node.p.y, node.p.z};
   for (std::size_t a = 0; a < 3; ++a) {
-    if (v[a] < lo[a]) node.range.min[a] = EncodeLow(v[a], ref[a]);
-    if (v[a] > hi[a]) node.range.max[a] = EncodeHigh(v[a], ref[a]);
+    if ((below & (1 << a)) != 0) node.range.min[a] = EncodeLow(v[a], ref[a]);
+    if ((above & (1 << a)) != 0) node.range.max[a] = EncodeHigh(v[a], ref[a]);
   }
 }
 
+// A descent's point, with SSE2 also in lanes 0..2 (lane 3: 0): built once for all its levels, in
+// registers (a reference to the caller's entry would be re-read after every store to a node).
+struct DescentPoint {
+  explicit DescentPoint(const MapPoint& q) : p(q) {
+#if defined(__SSE2__)
+    v = _mm_set_ps(0.0F, q.z, q.y, q.x);
+#endif
+  }
+  MapPoint p;
+#if defined(__SSE2__)
+  __m128 v;
+#endif
+};
+
 // Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
-// unchanged face could round it further out at every insert). Inline, so that a descent builds
-// the query's vector once for all its levels.
-inline void ExpandCode(IkdNode& node, const MapPoint& p) {
-  if (!node.BoxContains(p)) ExpandCodeFaces(node, p);  // contained: the common case up the tree
+// unchanged face could round it further out at every insert). Inline: most levels only test
+// containment; with SSE2 the faces p lies beyond come as two masks of one decode.
+inline void ExpandCode(IkdNode& node, const DescentPoint& q) {
+#if defined(__SSE2__)
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&node));
+  const int below = _mm_movemask_ps(_mm_cmplt_ps(q.v, f.lo));  // lane 3: 0 vs 0, never beyond
+  const int above = _mm_movemask_ps(_mm_cmpgt_ps(q.v, f.hi));
+#else
+  const MapPoint& p = q.p;
+  const Box b = node.box();
+  const int below = (p.x < b.min.x ? 1 : 0) | (p.y < b.min.y ? 2 : 0) | (p.z < b.min.z ? 4 : 0);
+  const int above = (p.x > b.max.x ? 1 : 0) | (p.y > b.max.y ? 2 : 0) | (p.z > b.max.z ? 4 : 0);
+#endif
+  if ((below | above) != 0) ExpandCodeFaces(node, q.p, below, above);  // contained: the common case
 }
 
 }  // namespace
 
-IkdTree::IkdTree(const IkdTreeConfig& config) : config_(config) {}
+std::uint64_t IkdAlphaFilter(float alpha) {
+  const double a = static_cast<double>(alpha);
+  if (!(a >= 0.0 && a <= 2048.0)) return 0;
+  // (two roundings of at most 2^-53 each: still below alpha * (1 - 2^-31))
+  return static_cast<std::uint64_t>(std::floor(a * (1.0 - 0x1p-30) * 0x1p20));
+}
+
+IkdTree::IkdTree(const IkdTreeConfig& config)
+    : config_(config),
+      balance_filter_(IkdAlphaFilter(config.alpha_balance)),
+      delete_filter_(IkdAlphaFilter(config.alpha_delete)) {}
 
 IkdTree::~IkdTree() = default;
 
@@ -81,11 +114,32 @@ void IkdTree::PushDownPath(const std::vector<std::uint32_t>& path) {
 }
 
 // AttributeUpdate of the paper; `range` covers valid points only, so searches prune harder.
+// With SSE2 the children's boxes are decoded, merged and re-coded three axes at a time (the
+// operand order of min / max is std::min's / std::max's, so the codes are the scalar form's).
 void IkdTree::Update(std::uint32_t n) {
   IkdNode& node = pool_[n];
   const bool deleted = (node.flags & kNodeDeleted) != 0;
   node.size = 1;
   node.invalid = deleted ? 1U : 0U;
+#if defined(__SSE2__)
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const __m128 p = ikd_simd::PointLanes(reinterpret_cast<const char*>(&node));
+  const __m128 empty_lo = _mm_set_ps(0.0F, kInf, kInf, kInf);
+  const __m128 empty_hi = _mm_set_ps(0.0F, -kInf, -kInf, -kInf);
+  __m128 lo = deleted ? empty_lo : p;
+  __m128 hi = deleted ? empty_hi : p;
+  for (std::uint32_t c : {node.left, node.right}) {
+    if (c == kNilNode) continue;
+    const IkdNode& child = pool_[c];
+    node.size += child.size;
+    node.invalid += child.invalid;
+    if (child.invalid == child.size) continue;
+    const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&child));
+    lo = _mm_min_ps(f.lo, lo);  // std::min(lo, f.lo): f.lo < lo ? f.lo : lo
+    hi = _mm_max_ps(f.hi, hi);  // std::max(hi, f.hi): hi < f.hi ? f.hi : hi
+  }
+  node.range = box_code_simd::EncodeFaces(lo, hi, p);
+#else
   Box range = deleted ? EmptyBox() : Box{node.p, node.p};
   for (std::uint32_t c : {node.left, node.right}) {
     if (c == kNilNode) continue;
@@ -95,16 +149,17 @@ void IkdTree::Update(std::uint32_t n) {
     if (child.invalid != child.size) Expand(range, child.box());
   }
   node.range = EncodeBox(range, node.p);
+#endif
 }
 
-bool IkdTree::Violates(const IkdNode& node) const {
-  if (node.size < config_.balance_min_size) return false;
-  const std::uint32_t ls = node.left == kNilNode ? 0U : pool_[node.left].size;
-  const std::uint32_t rs = node.right == kNilNode ? 0U : pool_[node.right].size;
-  return ViolatesSizes(node, std::max(ls, rs));
+bool IkdTree::ViolatesExact(const IkdNode& node, std::uint32_t bigger_child) const {
+  const double size = static_cast<double>(node.size);
+  const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
+  const double deleted = static_cast<double>(config_.alpha_delete) * size;
+  return static_cast<double>(bigger_child) >= balance ||
+         static_cast<double>(node.invalid) >= deleted;
 }
 
-// alpha-balanced (given the bigger child's size) or alpha-deleted.
 // Whether a violating sub-tree can be rebuilt now: never inside (or above) the sub-tree that the
 // worker is rebuilding, and only one parallel rebuild at a time.
 bool IkdTree::Actionable(const IkdNode& node, bool inside_job) const {
@@ -114,11 +169,10 @@ bool IkdTree::Actionable(const IkdNode& node, bool inside_job) const {
   return !inside_job && node.size < config_.rebuild_parallel_min;
 }
 
-// Called bottom-up while a primitive unwinds: the last actionable violator noted is the highest.
-void IkdTree::NoteCandidate(std::uint32_t n) {
-  if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
+// Called (through NoteCandidate) bottom-up while a primitive unwinds: the last actionable
+// violator noted is the highest.
+void IkdTree::NoteViolator(std::uint32_t n) {
   const IkdNode& node = pool_[n];
-  if (!Violates(node)) return;
   const bool inside_job =
       JobActive() && std::find(path_.begin(), path_.end(), job_root_) != path_.end();
   if (!Actionable(node, inside_job)) return;
@@ -129,24 +183,27 @@ void IkdTree::NoteCandidate(std::uint32_t n) {
 
 // ---------------------------------------------------------------- building and rebuilding
 
-// Builds [a, b) of a balanced order into `first` .. `first` + (b - a) - 1 in pre-order: every
-// sub-tree is a block (see kPackShift).
+// Builds [a, b) (non-empty) of a balanced order into `first` .. `first` + (b - a) - 1 in
+// pre-order: every sub-tree is a block (see kPackShift). A leaf (half the nodes) is written whole:
+// its box is {p, p}, so it needs no Update.
 std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
                                      const std::vector<std::uint8_t>& axes, std::size_t a,
                                      std::size_t b, std::uint32_t first) {
-  if (a >= b) return kNilNode;
   const std::size_t mid = a + (b - a) / 2;
-  const auto left_count = static_cast<std::uint32_t>(mid - a);
-  const std::uint32_t l = MaterializeAt(e, axes, a, mid, first + 1);
-  const std::uint32_t r = MaterializeAt(e, axes, mid + 1, b, first + 1 + left_count);
   IkdNode& node = pool_[first];
   node = IkdNode{};
   node.p = e[mid].p;
   node.set_id(e[mid].id);
   node.axis_bits = axes[mid];
   node.set_pack(static_cast<std::uint32_t>(b - a));
-  node.left = l;
-  node.right = r;
+  if (b - a == 1) {
+    node.range = PointBoxCode();
+    return first;
+  }
+  node.left = MaterializeAt(e, axes, a, mid, first + 1);  // (b - a >= 2: mid > a)
+  if (mid + 1 < b) {
+    node.right = MaterializeAt(e, axes, mid + 1, b, first + 1 + static_cast<std::uint32_t>(mid - a));
+  }
   Update(first);
   return first;
 }
@@ -237,12 +294,12 @@ void IkdTree::FreeRec(std::uint32_t n) {
 }
 
 // Hands the sub-tree's slots to the next Materialize, so its replacement takes them (the caller
-// holds the points). Ancestors are pushed down first so that their counters are exact
-// when AttachSubtree recomputes them. Returns the link that held old_root (now nil): pool
-// addresses never move and an ancestor's chunk is never released, so it stays valid.
+// holds the points). The caller has pushed the ancestors down (PushDownPath) so that their
+// counters are exact when AttachSubtree recomputes them. Returns the link that held old_root
+// (now nil): pool addresses never move and an ancestor's chunk is never released, so it stays
+// valid.
 std::uint32_t* IkdTree::DetachSubtree(const std::vector<std::uint32_t>& path,
                                       std::uint32_t old_root) {
-  PushDownPath(path);
   std::uint32_t* link = &root_;
   if (!path.empty()) {
     IkdNode& parent = pool_[path.back()];
@@ -306,6 +363,7 @@ void IkdTree::PollRebuild(bool wait) {
   const std::vector<std::uint32_t> path = std::move(job_path_);
   job_path_.clear();
   recording_ = false;
+  PushDownPath(path);
   std::uint32_t* link = DetachSubtree(path, old_root);
   std::uint32_t fresh = Materialize(job->entries, job->axes);
   for (const LoggedOp& op : log_) {
@@ -335,8 +393,8 @@ void IkdTree::MaybeRebalance() {
   if (candidate_.node == kNilNode) return;
   const std::uint32_t n = candidate_.node;
   candidate_.node = kNilNode;
-  const std::vector<std::uint32_t> path = std::move(candidate_.path);
-  candidate_.path.clear();
+  // (Used in place: neither rebuild notes candidates, and the vector keeps its capacity.)
+  const std::vector<std::uint32_t>& path = candidate_.path;
   const IkdNode& node = pool_[n];
   // A sub-tree with nothing valid left is just freed: no point in handing it to the worker.
   if (config_.rebuild_mode == RebuildMode::kInline || node.size < config_.rebuild_parallel_min ||
@@ -345,6 +403,7 @@ void IkdTree::MaybeRebalance() {
   } else if (!JobActive()) {
     SpawnRebuild(n, path);
   }
+  candidate_.path.clear();
 }
 
 void IkdTree::Sync() {
@@ -359,7 +418,7 @@ std::uint32_t IkdTree::NewLeaf(const MapEntry& e, std::uint8_t axis) {
   IkdNode& leaf = pool_[i];
   leaf = IkdNode{};
   leaf.p = e.p;
-  leaf.range = EncodeBox({e.p, e.p}, e.p);
+  leaf.range = PointBoxCode();  // EncodeBox({e.p, e.p}, e.p)
   leaf.set_id(e.id);
   leaf.axis_bits = axis;
   leaf.set_pack(1);  // one node is trivially a block
@@ -378,27 +437,29 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   }
   bool check = recording_ && config_.rebuild_mode != RebuildMode::kNone;
   bool inside_job = false;
+  const DescentPoint q(e.p);
   std::uint32_t n = root;
+  IkdNode* np = &pool_[n];  // chunked pool: addresses survive the allocations below
   for (;;) {
     // (job_root_ is nil unless a job is in flight: one comparison per level.)
     if (n == job_root_) {
       if (recording_) log_.push_back({true, e, {}});
       inside_job = true;
     }
-    path_.push_back(n);
-    IkdNode& node = pool_[n];  // chunked pool: the reference survives allocations below
+    IkdNode& node = *np;
     if ((node.flags & kNodeTreeDeleted) != 0) PushDown(n);
     ++node.size;
-    ExpandCode(node, e.p);
-    const bool left = Coord(e.p, node.axis()) < Coord(node.p, node.axis());
+    ExpandCode(node, q);
+    const bool left = Coord(q.p, node.axis()) < Coord(node.p, node.axis());
     const std::uint32_t child = left ? node.left : node.right;
+    IkdNode* const next = child == kNilNode ? nullptr : &pool_[child];  // looked up once
     check = check && node.size >= config_.balance_min_size;  // sizes only shrink further down
     if (check) {
-      const std::uint32_t on_path = child == kNilNode ? 1U : pool_[child].size + 1U;
+      const std::uint32_t on_path = next == nullptr ? 1U : next->size + 1U;
       const std::uint32_t other = node.size - 1U - on_path;
       if (ViolatesSizes(node, std::max(on_path, other)) && Actionable(node, inside_job)) {
         candidate_.node = n;
-        candidate_.path.assign(path_.begin(), path_.end() - 1);
+        DescentPath(root, n, q.p, candidate_.path);
         candidate_.inside_job = inside_job;
         check = false;
       }
@@ -410,6 +471,19 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
       return;
     }
     n = child;
+    np = next;
+  }
+}
+
+// The ancestors of n on p's descent from root, root first: an insert only needs them for the rare
+// violator it notes, so it walks the few levels again instead of recording every path.
+void IkdTree::DescentPath(std::uint32_t root, std::uint32_t n, const MapPoint& p,
+                          std::vector<std::uint32_t>& out) const {
+  out.clear();
+  for (std::uint32_t c = root; c != n;) {
+    out.push_back(c);
+    const IkdNode& node = pool_[c];
+    c = Coord(p, node.axis()) < Coord(node.p, node.axis()) ? node.left : node.right;
   }
 }
 
@@ -604,7 +678,8 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
-  for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], fresh.p);
+  const DescentPoint q(fresh.p);
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], q);
   IkdNode& node = pool_[n];
   Box b = node.box();
   ExpandByPoint(b, fresh.p);

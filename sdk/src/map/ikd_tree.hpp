@@ -14,6 +14,14 @@
 
 namespace sextant::map {
 
+/// Fixed-point bits of IkdAlphaFilter.
+inline constexpr int kIkdAlphaFilterBits = 20;
+/// alpha in units of 2^-kIkdAlphaFilterBits, rounded down from alpha * (1 - 2^-30): for integers
+/// x, y below 2^32, (x << kIkdAlphaFilterBits) < filter * y proves double(x) < double(alpha) *
+/// double(y) (that product is at most 2^-53 relative below the exact one), the balance criteria's
+/// test. 0 (no filter) for alpha outside [0, 2048], where the products could overflow.
+std::uint64_t IkdAlphaFilter(float alpha);
+
 /// The ikd-Tree. Exact: every search equals the brute-force answer bit for bit, so results depend
 /// only on the operation sequence, never on the tree's shape or on when rebuilds finish.
 ///
@@ -106,6 +114,8 @@ class IkdTree final : public PointMap {
   // Recursions.
   std::uint32_t NewLeaf(const MapEntry& e, std::uint8_t axis);
   void InsertAt(std::uint32_t& root, const MapEntry& e);
+  void DescentPath(std::uint32_t root, std::uint32_t n, const MapPoint& p,
+                   std::vector<std::uint32_t>& out) const;
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
@@ -136,17 +146,33 @@ class IkdTree final : public PointMap {
   void Update(std::uint32_t n);
   void PushDown(std::uint32_t n);
   void MarkTreeDeleted(std::uint32_t n);
-  bool Violates(const IkdNode& node) const;
   /// alpha-balanced (given the bigger child's size) or alpha-deleted. Inline: once per path level.
+  /// Almost every node on a path is far from both criteria: an integer test proves that first.
   bool ViolatesSizes(const IkdNode& node, std::uint32_t bigger_child) const {
     if (node.size < config_.balance_min_size) return false;
-    const double size = static_cast<double>(node.size);
-    const double balance = static_cast<double>(config_.alpha_balance) * (size - 1.0);
-    const double deleted = static_cast<double>(config_.alpha_delete) * size;
-    return static_cast<double>(bigger_child) >= balance ||
-           static_cast<double>(node.invalid) >= deleted;
+    if ((std::uint64_t{bigger_child} << kFilterBits) < balance_filter_ * (node.size - 1U) &&
+        (std::uint64_t{node.invalid} << kFilterBits) < delete_filter_ * node.size) {
+      return false;
+    }
+    return ViolatesExact(node, bigger_child);
   }
-  void NoteCandidate(std::uint32_t n);
+  /// The criteria in double, as the paper states them (the rare nodes the filter leaves).
+  bool ViolatesExact(const IkdNode& node, std::uint32_t bigger_child) const;
+  static constexpr int kFilterBits = kIkdAlphaFilterBits;
+  /// ViolatesSizes with the children's sizes read. Inline: once per level of a delete's path.
+  bool Violates(const IkdNode& node) const {
+    if (node.size < config_.balance_min_size) return false;
+    const std::uint32_t ls = node.left == kNilNode ? 0U : pool_[node.left].size;
+    const std::uint32_t rs = node.right == kNilNode ? 0U : pool_[node.right].size;
+    return ViolatesSizes(node, ls > rs ? ls : rs);
+  }
+  /// Notes n as the candidate if it violates a criterion and can be rebuilt now. Inline: the
+  /// first tests are all that nearly every call runs.
+  void NoteCandidate(std::uint32_t n) {
+    if (!recording_ || config_.rebuild_mode == RebuildMode::kNone) return;
+    if (Violates(pool_[n])) NoteViolator(n);
+  }
+  void NoteViolator(std::uint32_t n);
   bool Actionable(const IkdNode& node, bool inside_job) const;
 
   // Rebuilding.
@@ -163,12 +189,15 @@ class IkdTree final : public PointMap {
   void MaybeCompact();
   std::uint32_t PruneRec(std::uint32_t n);
   std::uint32_t RelocateRec(std::uint32_t n);
+  void RelocateChildren(std::uint32_t i, std::uint8_t which);
   std::uint32_t MoveNode(std::uint32_t n);
   std::uint32_t MoveBlock(std::uint32_t n, std::uint32_t pack);
   std::uint32_t CopyUnitRec(std::uint32_t n, std::uint32_t& next);
   bool JobActive() const { return job_ != nullptr; }
 
   IkdTreeConfig config_;
+  std::uint64_t balance_filter_ = 0;  // IkdAlphaFilter(alpha_balance)
+  std::uint64_t delete_filter_ = 0;   // IkdAlphaFilter(alpha_delete)
   IkdNodePool pool_;
   std::size_t next_compaction_free_ = 0;  // free slots needed before the next compaction
   std::uint32_t root_ = kNilNode;

@@ -807,20 +807,23 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 
 // Children are visited nearest box first and pruned with the bound as it shrinks; tight boxes of
 // valid points prune better than the split plane alone. Only a node with two children worth
-// visiting recurses (for the nearer one); every other step continues the loop.
-void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
+// visiting recurses (for the nearer one); every other step continues the loop. Such a node offers
+// its own point after the nearer side, in order: on the way down from the root the bound is still
+// loose, and nearly every ancestor's point would enter the k best only to be pushed out again
+// (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). `node` is pool_[n].
+void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const MapPoint& q, KBest& best) const {
   for (;;) {
-    const IkdNode& node = pool_[n];
-    if (node.pack() != 0 && node.pack() <= kScanMaxSize) {
+    if (node->pack() != 0 && node->pack() <= kScanMaxSize) {
       KnnScan(n, q, best);
       return;
     }
-    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
     std::uint32_t near = kNilNode;
     std::uint32_t far = kNilNode;
+    const IkdNode* near_node = nullptr;
+    const IkdNode* far_node = nullptr;
     float d_near = 0.0F;
     float d_far = 0.0F;
-    for (const std::uint32_t c : {node.left, node.right}) {
+    for (const std::uint32_t c : {node->left, node->right}) {
       if (c == kNilNode) continue;
       const IkdNode& child = pool_[c];
       if (child.invalid == child.size) continue;
@@ -828,24 +831,33 @@ void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
       if (d > best.Bound()) continue;
       if (near == kNilNode) {
         near = c;
+        near_node = &child;
         d_near = d;
       } else if (d < d_near) {
         far = near;
+        far_node = near_node;
         d_far = d_near;
         near = c;
+        near_node = &child;
         d_near = d;
       } else {
         far = c;
+        far_node = &child;
         d_far = d;
       }
     }
-    if (near == kNilNode) return;
     if (far != kNilNode) {
-      KnnRec(near, q, best);
+      KnnRec(near, near_node, q, best);
+      OfferNode(*node, q, best);
       if (d_far > best.Bound()) return;
-      near = far;
+      n = far;
+      node = far_node;
+      continue;
     }
+    OfferNode(*node, q, best);
+    if (near == kNilNode) return;
     n = near;
+    node = near_node;
   }
 }
 
@@ -869,7 +881,7 @@ void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
 void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
   if (c == kNilNode) return;
   const IkdNode& child = pool_[c];
-  if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, q, best);
+  if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, &child, q, best);
 }
 
 void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
@@ -887,7 +899,7 @@ void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapP
       i += node.pack();
       continue;
     }
-    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+    OfferNode(node, q, best);
     if ((node.axis_bits & kEscapeLeft) != 0) KnnEscape(node.left, q, best);
     if ((node.axis_bits & kEscapeRight) != 0) KnnEscape(node.right, q, best);
     ++i;
@@ -900,7 +912,7 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   if (root_ == kNilNode || k == 0 || !IsFinite(query)) return;
   const IkdNode& root = pool_[root_];
   if (root.invalid == root.size || root.BoxDist2To(query) > best.Bound()) return;
-  KnnRec(root_, query, best);
+  KnnRec(root_, &root, query, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,

@@ -120,7 +120,12 @@ class IkdTree final : public PointMap {
   void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
-  void KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const;
+  /// Searches the sub-tree n (`node`: pool_[n]), its box already tested.
+  void KnnRec(std::uint32_t n, const IkdNode* node, const MapPoint& q, KBest& best) const;
+  /// Offers the node's point if it is not deleted.
+  static void OfferNode(const IkdNode& node, const MapPoint& q, KBest& best) {
+    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+  }
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;
   void CollectValid(std::uint32_t n, std::vector<MapEntry>& out) const;

@@ -19,6 +19,21 @@ namespace sextant::map {
 
 inline constexpr std::uint32_t kNilNode = 0xFFFFFFFFU;
 
+/// A search's or an insert's point, with SSE2 also in lanes 0..2 (lane 3: 0): built once per
+/// search or descent, kept in a register (a reference to the caller's point would be re-read after
+/// every store, and the lanes rebuilt for every node).
+struct QueryPoint {
+  explicit QueryPoint(const MapPoint& q) : p(q) {
+#if defined(__SSE2__)
+    v = _mm_set_ps(0.0F, q.z, q.y, q.x);
+#endif
+  }
+  MapPoint p;
+#if defined(__SSE2__)
+  __m128 v;
+#endif
+};
+
 /// One tree node holding one point: 48 bytes.
 /// The first 32 bytes (range, size, invalid, p) are what a parent reads to prune a child (the
 /// range is coded relative to p); the rest is what a visit reads.
@@ -39,7 +54,10 @@ struct IkdNode {
   /// face's offset from p looser than the tight box; empty: min > max).
   Box box() const { return DecodeBox(range, p); }
   /// BoxDist2(box(), q), bit for bit (same per-axis operations, same summation order).
-  float BoxDist2To(const MapPoint& q) const;
+  float BoxDist2To(const MapPoint& q) const { return BoxDist2To(QueryPoint(q)); }
+  float BoxDist2To(const QueryPoint& q) const;
+  /// Dist2(q.p, p), bit for bit (the same products, summed in the same order).
+  float Dist2To(const QueryPoint& q) const;
   /// Whether box() contains q (exactly as InBox(box(), q)).
   bool BoxContains(const MapPoint& q) const;
   /// Whether box() and b overlap, and whether box() lies inside b (closed boxes, as box()).
@@ -103,21 +121,30 @@ inline Faces DecodeFaces(const char* node) {
 }  // namespace ikd_simd
 #endif
 
-inline float IkdNode::BoxDist2To(const MapPoint& q) const {
+inline float IkdNode::BoxDist2To(const QueryPoint& q) const {
 #if defined(__SSE2__)
   static_assert(offsetof(IkdNode, range) == 0 && offsetof(IkdNode, p) == 20,
                 "the loads below read [0, 16), [6, 22) and [20, 36) of the node");
   const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(this));
-  const __m128 qv = _mm_set_ps(0.0F, q.z, q.y, q.x);
-  const __m128 lo = f.lo;
-  const __m128 hi = f.hi;
-  const __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(lo, qv), _mm_sub_ps(qv, hi)), _mm_setzero_ps());
+  const __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(f.lo, q.v), _mm_sub_ps(q.v, f.hi)), _mm_setzero_ps());
   const __m128 d2 = _mm_mul_ps(d, d);
   __m128 sum = _mm_add_ss(d2, _mm_shuffle_ps(d2, d2, 0x55));  // x + y
   sum = _mm_add_ss(sum, _mm_movehl_ps(d2, d2));                // + z
   return _mm_cvtss_f32(sum);
 #else
-  return BoxDist2(box(), q);
+  return BoxDist2(box(), q.p);
+#endif
+}
+
+inline float IkdNode::Dist2To(const QueryPoint& q) const {
+#if defined(__SSE2__)
+  const __m128 d = _mm_sub_ps(q.v, ikd_simd::PointLanes(reinterpret_cast<const char*>(this)));
+  const __m128 d2 = _mm_mul_ps(d, d);
+  __m128 sum = _mm_add_ss(d2, _mm_shuffle_ps(d2, d2, 0x55));  // dx * dx + dy * dy
+  sum = _mm_add_ss(sum, _mm_movehl_ps(d2, d2));                // + dz * dz
+  return _mm_cvtss_f32(sum);
+#else
+  return Dist2(q.p, p);
 #endif
 }
 

@@ -44,24 +44,10 @@ __attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p,
   }
 }
 
-// A descent's point, with SSE2 also in lanes 0..2 (lane 3: 0): built once for all its levels, in
-// registers (a reference to the caller's entry would be re-read after every store to a node).
-struct DescentPoint {
-  explicit DescentPoint(const MapPoint& q) : p(q) {
-#if defined(__SSE2__)
-    v = _mm_set_ps(0.0F, q.z, q.y, q.x);
-#endif
-  }
-  MapPoint p;
-#if defined(__SSE2__)
-  __m128 v;
-#endif
-};
-
 // Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
 // unchanged face could round it further out at every insert). Inline: most levels only test
 // containment; with SSE2 the faces p lies beyond come as two masks of one decode.
-inline void ExpandCode(IkdNode& node, const DescentPoint& q) {
+inline void ExpandCode(IkdNode& node, const QueryPoint& q) {
 #if defined(__SSE2__)
   const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&node));
   const int below = _mm_movemask_ps(_mm_cmplt_ps(q.v, f.lo));  // lane 3: 0 vs 0, never beyond
@@ -437,7 +423,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   }
   bool check = recording_ && config_.rebuild_mode != RebuildMode::kNone;
   bool inside_job = false;
-  const DescentPoint q(e.p);
+  const QueryPoint q(e.p);
   std::uint32_t n = root;
   IkdNode* np = &pool_[n];  // chunked pool: addresses survive the allocations below
   for (;;) {
@@ -678,7 +664,7 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
-  const DescentPoint q(fresh.p);
+  const QueryPoint q(fresh.p);
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], q);
   IkdNode& node = pool_[n];
   Box b = node.box();
@@ -811,7 +797,7 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 // its own point after the nearer side, in order: on the way down from the root the bound is still
 // loose, and nearly every ancestor's point would enter the k best only to be pushed out again
 // (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). `node` is pool_[n].
-void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const MapPoint& q, KBest& best) const {
+void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const {
   for (;;) {
     if (node->pack() != 0 && node->pack() <= kScanMaxSize) {
       KnnScan(n, q, best);
@@ -866,7 +852,7 @@ void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const MapPoint& q, KB
 // are walked as a tree. A tree-deleted label covers its whole sub-tree: skip its block and
 // escapes (flags below it are stale by design). A block inside one pool chunk is read through a
 // plain pointer (no chunk lookup per node).
-void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
+void IkdTree::KnnScan(std::uint32_t n, const QueryPoint& q, KBest& best) const {
   const std::uint32_t count = pool_[n].pack();
   if (IkdNodePool::OneChunk(n, count)) {
     KnnScanNodes(&pool_[n], count, q, best);
@@ -878,13 +864,13 @@ void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
   }
 }
 
-void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
+void IkdTree::KnnEscape(std::uint32_t c, const QueryPoint& q, KBest& best) const {
   if (c == kNilNode) return;
   const IkdNode& child = pool_[c];
   if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, &child, q, best);
 }
 
-void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
+void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const QueryPoint& q,
                            KBest& best) const {
   for (std::uint32_t i = 0; i < count;) {
     const IkdNode& node = nodes[i];
@@ -911,8 +897,9 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   KBest best(out, k, MaxDist2(max_dist));
   if (root_ == kNilNode || k == 0 || !IsFinite(query)) return;
   const IkdNode& root = pool_[root_];
-  if (root.invalid == root.size || root.BoxDist2To(query) > best.Bound()) return;
-  KnnRec(root_, &root, query, best);
+  const QueryPoint q(query);
+  if (root.invalid == root.size || root.BoxDist2To(q) > best.Bound()) return;
+  KnnRec(root_, &root, q, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,

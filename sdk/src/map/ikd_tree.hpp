@@ -121,10 +121,10 @@ class IkdTree final : public PointMap {
   void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
   /// Searches the sub-tree n (`node`: pool_[n]), its box already tested.
-  void KnnRec(std::uint32_t n, const IkdNode* node, const MapPoint& q, KBest& best) const;
+  void KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const;
   /// Offers the node's point if it is not deleted.
-  static void OfferNode(const IkdNode& node, const MapPoint& q, KBest& best) {
-    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
+  static void OfferNode(const IkdNode& node, const QueryPoint& q, KBest& best) {
+    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, node.Dist2To(q), node.id());
   }
   void RadiusRec(std::uint32_t n, const MapPoint& q, float r2, std::vector<Neighbor>& out) const;
   void BoxRec(std::uint32_t n, const Box& b, std::vector<MapEntry>& out) const;
@@ -139,9 +139,9 @@ class IkdTree final : public PointMap {
                                  const std::vector<std::uint8_t>& axes, std::size_t a, std::size_t b);
   std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
                               std::size_t a, std::size_t b, std::uint32_t first);
-  void KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const;
-  void KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q, KBest& best) const;
-  void KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const;
+  void KnnScan(std::uint32_t n, const QueryPoint& q, KBest& best) const;
+  void KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const QueryPoint& q, KBest& best) const;
+  void KnnEscape(std::uint32_t c, const QueryPoint& q, KBest& best) const;
   bool CheckPacked(std::uint32_t n) const;
 
   std::size_t HeightRec(std::uint32_t n) const;

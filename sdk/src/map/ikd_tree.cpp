@@ -791,6 +791,38 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 
 // ---------------------------------------------------------------- queries
 
+// A step of the first descent, while fewer than k points are held: the bound is still the maximum
+// distance, so box tests would prune next to nothing. The side of the split plane picks the
+// nearer child (no boxes decoded) and the farther one's box is tested only after the nearer side,
+// when the bound is tight (callgrind, demo: -N M instructions). False: the sub-tree is done.
+inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(std::uint32_t& n, const IkdNode*& node, const QueryPoint& q,
+                           KBest& best) const {
+  const bool left_first = Coord(q.p, node->axis()) < Coord(node->p, node->axis());
+  std::uint32_t near = left_first ? node->left : node->right;
+  std::uint32_t far = left_first ? node->right : node->left;
+  const IkdNode* near_node = near == kNilNode ? nullptr : &pool_[near];
+  const IkdNode* far_node = far == kNilNode ? nullptr : &pool_[far];
+  if (far_node != nullptr && far_node->invalid == far_node->size) far_node = nullptr;
+  if (near_node == nullptr || near_node->invalid == near_node->size) {
+    near = far;
+    near_node = far_node;
+    far_node = nullptr;
+  }
+  if (far_node != nullptr) {
+    KnnRec(near, near_node, q, best);
+    OfferNode(*node, q, best);
+    if (far_node->BoxDist2To(q) > best.Bound()) return false;
+    n = far;
+    node = far_node;
+    return true;
+  }
+  OfferNode(*node, q, best);
+  if (near_node == nullptr) return false;
+  n = near;
+  node = near_node;
+  return true;
+}
+
 // Children are visited nearest box first and pruned with the bound as it shrinks; tight boxes of
 // valid points prune better than the split plane alone. Only a node with two children worth
 // visiting recurses (for the nearer one); every other step continues the loop. Such a node offers
@@ -802,6 +834,10 @@ void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, 
     if (node->pack() != 0 && node->pack() <= kScanMaxSize) {
       KnnScan(n, q, best);
       return;
+    }
+    if (!best.Full()) {  // the first descent (see KnnFirstStep)
+      if (!KnnFirstStep(n, node, q, best)) return;
+      continue;
     }
     std::uint32_t near = kNilNode;
     std::uint32_t far = kNilNode;

@@ -122,6 +122,7 @@ class IkdTree final : public PointMap {
   void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
   /// Searches the sub-tree n (`node`: pool_[n]), its box already tested.
   void KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const;
+  bool KnnFirstStep(std::uint32_t& n, const IkdNode*& node, const QueryPoint& q, KBest& best) const;
   /// Offers the node's point if it is not deleted.
   static void OfferNode(const IkdNode& node, const QueryPoint& q, KBest& best) {
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, node.Dist2To(q), node.id());

@@ -142,6 +142,8 @@ class KBest {
 
   /// Current pruning bound: a candidate with dist2 > Bound() can never enter.
   float Bound() const { return bound_; }
+  /// Whether k candidates are held (before that, Bound() is the maximum distance).
+  bool Full() const { return (inline_ ? n_ : out_.size()) == k_; }
   void Offer(const MapPoint& p, float d2, PointId id) {
     if (d2 > bound_) return;
     const Neighbor n{p, d2, id};

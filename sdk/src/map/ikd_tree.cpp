@@ -831,6 +831,10 @@ inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(std::uint32_t& 
 // (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). `node` is pool_[n].
 void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const {
   for (;;) {
+    if ((node->left & node->right) == kNilNode) {  // a leaf (both nil): no block scan
+      OfferNode(*node, q, best);
+      return;
+    }
     if (node->pack() != 0 && node->pack() <= kScanMaxSize) {
       KnnScan(n, q, best);
       return;
@@ -903,7 +907,11 @@ void IkdTree::KnnScan(std::uint32_t n, const QueryPoint& q, KBest& best) const {
 void IkdTree::KnnEscape(std::uint32_t c, const QueryPoint& q, KBest& best) const {
   if (c == kNilNode) return;
   const IkdNode& child = pool_[c];
-  if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, &child, q, best);
+  if ((child.left & child.right) == kNilNode) {  // a leaf: its box is its point, Offer's test
+    OfferNode(child, q, best);
+  } else if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) {
+    KnnRec(c, &child, q, best);
+  }
 }
 
 void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const QueryPoint& q,

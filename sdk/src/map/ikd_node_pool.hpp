@@ -66,6 +66,8 @@ struct IkdNode {
     bool inside = false;      ///< box() within b
   };
   Relation RelationTo(const Box& b) const;
+  /// RelationTo({q.p, q.p}), bit for bit: whether box() contains the point, and is just the point.
+  Relation RelationToPoint(const QueryPoint& q) const;
 
   PointId id() const { return (static_cast<PointId>(id_hi) << 32U) | id_lo; }
   void set_id(PointId v) {
@@ -175,6 +177,17 @@ inline IkdNode::Relation IkdNode::RelationTo(const Box& b) const {
   const bool within = a.min.x >= b.min.x && a.max.x <= b.max.x && a.min.y >= b.min.y &&
                       a.max.y <= b.max.y && a.min.z >= b.min.z && a.max.z <= b.max.z;
   return {meets, within};
+#endif
+}
+
+inline IkdNode::Relation IkdNode::RelationToPoint(const QueryPoint& q) const {
+#if defined(__SSE2__)
+  const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(this));
+  const __m128 meets = _mm_and_ps(_mm_cmple_ps(f.lo, q.v), _mm_cmpge_ps(f.hi, q.v));
+  const __m128 within = _mm_and_ps(_mm_cmpge_ps(f.lo, q.v), _mm_cmple_ps(f.hi, q.v));
+  return {_mm_movemask_ps(meets) == 0xF, _mm_movemask_ps(within) == 0xF};
+#else
+  return RelationTo(Box{q.p, q.p});
 #endif
 }
 

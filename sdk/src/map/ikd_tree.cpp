@@ -515,24 +515,26 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
 // delete in the demo tree looks at, two thirds are children whose box misses the point. Its head
 // repeats DeleteRec's on purpose: one shared head cost the demo's point deletes +22 % instructions
 // (docs/benchmarks.md, session 8 review).
-void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed) {
+void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, const QueryPoint& p,
+                            std::size_t& removed) {
   if (n == kNilNode) return;
   IkdNode& node = pool_[n];
   if (node.invalid == node.size) return;
-  const IkdNode::Relation rel = node.RelationTo(r.box);
+  const IkdNode::Relation rel = node.RelationToPoint(p);
   if (!rel.intersects) return;
   if (!r.use_only && rel.inside) {
     removed += node.size - node.invalid;
     MarkTreeDeleted(n);
     return;
   }
-  DeletePointRec(n, r, removed);
+  DeletePointRec(n, r, p, removed);
 }
 
 // The body of DeletePointAt for a node the point may be under. A point delete only counts: the
 // box may stay (a box of more points than are left is still a correct, conservative bound; a
 // rebuild tightens it) and one point barely shrinks it, so Update's re-coding is saved.
-void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed) {
+void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, const QueryPoint& p,
+                             std::size_t& removed) {
   IkdNode& node = pool_[n];
   path_.push_back(n);
   const std::size_t before = removed;
@@ -540,8 +542,8 @@ void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& remo
     node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
     ++removed;
   }
-  DeletePointAt(node.left, r, removed);
-  DeletePointAt(node.right, r, removed);
+  DeletePointAt(node.left, r, p, removed);
+  DeletePointAt(node.right, r, p, removed);
   if (removed != before) {
     node.invalid += static_cast<std::uint32_t>(removed - before);
     NoteCandidate(n);
@@ -551,7 +553,7 @@ void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& remo
 
 void IkdTree::DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed) {
   if (r.point_only) {
-    DeletePointAt(n, r, removed);
+    DeletePointAt(n, r, QueryPoint(r.box.min), removed);  // (box.max == box.min)
   } else {
     DeleteRec(n, r, removed);
   }

@@ -118,8 +118,9 @@ class IkdTree final : public PointMap {
                    std::vector<std::uint32_t>& out) const;
   void DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed);
   void DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed);
-  void DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed);
-  void DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed);
+  /// DeleteRec for a point region r, its point also as p.
+  void DeletePointAt(std::uint32_t n, const Region& r, const QueryPoint& p, std::size_t& removed);
+  void DeletePointRec(std::uint32_t n, const Region& r, const QueryPoint& p, std::size_t& removed);
   /// Searches the sub-tree n (`node`: pool_[n]), its box already tested.
   void KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const;
   bool KnnFirstStep(std::uint32_t& n, const IkdNode*& node, const QueryPoint& q, KBest& best) const;

@@ -85,12 +85,13 @@ inline constexpr std::uint8_t kNodeTreeDeleted = 2U;  // lazy label: the whole s
 // Blocks: a sub-tree built (or compacted) in pre-order on consecutive indices has its build-time
 // nodes at exactly [n, n + pack) for every node n inside it. Inserts hang new nodes off a block
 // (children outside the range: "escapes") without breaking it; splicing a rebuilt sub-tree in
-// clears the pack of every ancestor. A search may scan a block as an array. pack <= kPackMax.
+// clears the pack of every ancestor. Blocks keep a sub-tree's nodes on few cache lines and let a
+// compaction move them as one run. pack <= kPackMax.
 inline constexpr std::uint32_t kPackShift = 2;
 inline constexpr std::uint32_t kPackMax = 63;
 inline constexpr std::uint8_t kLabelMask = kNodeDeleted | kNodeTreeDeleted;
 // Escape bits (in axis_bits): the left / right child was linked after the build, outside this
-// node's block. A block scan reads these instead of comparing both child indices to the range.
+// node's block. Compaction reads these instead of comparing both child indices to the range.
 // Set whenever a child is linked outside a build (InsertAt); builds and copies write 0.
 inline constexpr std::uint8_t kEscapeLeft = 4U;
 inline constexpr std::uint8_t kEscapeRight = 8U;

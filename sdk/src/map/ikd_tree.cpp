@@ -197,23 +197,20 @@ std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
 // Sub-trees of up to kPackMax nodes become blocks (one run of consecutive indices, inside one
 // chunk), the levels above them single nodes. Slots come in pre-order from the replaced sub-tree's
 // (recycle_, ascending: its old blocks were runs, so they form long consecutive stretches); a
-// block that does not fit the rest of the stretch is split (its root a single node) if it is
-// larger than a scanned block, otherwise the rest is given back and the next stretch tried. When
-// the recycled slots run out, the pool provides (free slots for single nodes, runs from its bump
+// block that does not fit the rest of the stretch is split (its root a single node, the rest
+// of the stretch used by its children). Giving the rest back to find a stretch for a whole small
+// block freed slots that a compaction then had to gather (callgrind, demo: splitting instead
+// saves the compactions' 100 M of 2 260 M instructions, 57.1 -> 54.9 B per valid point). When the
+// recycled slots run out, the pool provides (free slots for single nodes, runs from its bump
 // chunk).
 std::uint32_t IkdTree::MaterializeRange(const std::vector<MapEntry>& e,
                                         const std::vector<std::uint8_t>& axes, std::size_t a,
                                         std::size_t b) {
   if (a >= b) return kNilNode;
   const auto count = static_cast<std::uint32_t>(b - a);
-  for (;;) {
-    const std::uint32_t avail = RecycledRun(count);
-    if (count <= kPackMax && (avail == count || avail == 0)) {
-      return MaterializeAt(e, axes, a, b, avail == count ? TakeRecycled(count) : pool_.AllocRun(count));
-    }
-    if (count > kScanMaxSize) break;
-    for (std::uint32_t k = 0; k < avail; ++k) pool_.Free(recycle_[recycle_pos_ + k]);
-    recycle_pos_ += avail;
+  const std::uint32_t avail = RecycledRun(count);
+  if (count <= kPackMax && (avail == count || avail == 0)) {
+    return MaterializeAt(e, axes, a, b, avail == count ? TakeRecycled(count) : pool_.AllocRun(count));
   }
   const std::size_t mid = a + (b - a) / 2;
   const std::uint32_t i = recycle_pos_ < recycle_.size() ? TakeRecycled(1) : pool_.Alloc();
@@ -796,33 +793,30 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 // A step of the first descent, while fewer than k points are held: the bound is still the maximum
 // distance, so box tests would prune next to nothing. The side of the split plane picks the
 // nearer child (no boxes decoded) and the farther one's box is tested only after the nearer side,
-// when the bound is tight (callgrind, demo: -N M instructions). False: the sub-tree is done.
-inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(std::uint32_t& n, const IkdNode*& node, const QueryPoint& q,
-                           KBest& best) const {
+// when the bound is tight (callgrind, demo: -1.2 % instructions). False: the sub-tree is done.
+inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(const IkdNode*& node,
+                                                                 const QueryPoint& q,
+                                                                 KBest& best) const {
   const bool left_first = Coord(q.p, node->axis()) < Coord(node->p, node->axis());
-  std::uint32_t near = left_first ? node->left : node->right;
-  std::uint32_t far = left_first ? node->right : node->left;
-  const IkdNode* near_node = near == kNilNode ? nullptr : &pool_[near];
-  const IkdNode* far_node = far == kNilNode ? nullptr : &pool_[far];
-  if (far_node != nullptr && far_node->invalid == far_node->size) far_node = nullptr;
-  if (near_node == nullptr || near_node->invalid == near_node->size) {
+  const std::uint32_t a = left_first ? node->left : node->right;
+  const std::uint32_t b = left_first ? node->right : node->left;
+  const IkdNode* near = a == kNilNode ? nullptr : &pool_[a];
+  const IkdNode* far = b == kNilNode ? nullptr : &pool_[b];
+  if (far != nullptr && far->invalid == far->size) far = nullptr;
+  if (near == nullptr || near->invalid == near->size) {
     near = far;
-    near_node = far_node;
-    far_node = nullptr;
+    far = nullptr;
   }
-  if (far_node != nullptr) {
-    KnnRec(near, near_node, q, best);
+  if (far != nullptr) {
+    KnnRec(near, q, best);
     OfferNode(*node, q, best);
-    if (far_node->BoxDist2To(q) > best.Bound()) return false;
-    n = far;
-    node = far_node;
+    if (far->BoxDist2To(q) > best.Bound()) return false;
+    node = far;
     return true;
   }
   OfferNode(*node, q, best);
-  if (near_node == nullptr) return false;
-  n = near;
-  node = near_node;
-  return true;
+  node = near;
+  return near != nullptr;
 }
 
 // Children are visited nearest box first and pruned with the bound as it shrinks; tight boxes of
@@ -830,25 +824,21 @@ inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(std::uint32_t& 
 // visiting recurses (for the nearer one); every other step continues the loop. Such a node offers
 // its own point after the nearer side, in order: on the way down from the root the bound is still
 // loose, and nearly every ancestor's point would enter the k best only to be pushed out again
-// (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). `node` is pool_[n].
-void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const {
+// (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). Blocks are
+// descended like any sub-tree: scanning small ones as arrays cost more instructions once the
+// offers were in order (callgrind, demo: 2 363 M with scans of up to 16 nodes, 2 259 M without).
+void IkdTree::KnnRec(const IkdNode* node, const QueryPoint& q, KBest& best) const {
   for (;;) {
-    if ((node->left & node->right) == kNilNode) {  // a leaf (both nil): no block scan
+    if ((node->left & node->right) == kNilNode) {  // a leaf (both nil)
       OfferNode(*node, q, best);
       return;
     }
-    if (node->pack() != 0 && node->pack() <= kScanMaxSize) {
-      KnnScan(n, q, best);
-      return;
-    }
-    if (!best.Full()) {  // the first descent (see KnnFirstStep)
-      if (!KnnFirstStep(n, node, q, best)) return;
+    if (!best.Full()) {
+      if (!KnnFirstStep(node, q, best)) return;
       continue;
     }
-    std::uint32_t near = kNilNode;
-    std::uint32_t far = kNilNode;
-    const IkdNode* near_node = nullptr;
-    const IkdNode* far_node = nullptr;
+    const IkdNode* near = nullptr;
+    const IkdNode* far = nullptr;
     float d_near = 0.0F;
     float d_far = 0.0F;
     for (const std::uint32_t c : {node->left, node->right}) {
@@ -857,84 +847,29 @@ void IkdTree::KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, 
       if (child.invalid == child.size) continue;
       const float d = child.BoxDist2To(q);
       if (d > best.Bound()) continue;
-      if (near == kNilNode) {
-        near = c;
-        near_node = &child;
+      if (near == nullptr) {
+        near = &child;
         d_near = d;
       } else if (d < d_near) {
         far = near;
-        far_node = near_node;
         d_far = d_near;
-        near = c;
-        near_node = &child;
+        near = &child;
         d_near = d;
       } else {
-        far = c;
-        far_node = &child;
+        far = &child;
         d_far = d;
       }
     }
-    if (far != kNilNode) {
-      KnnRec(near, near_node, q, best);
+    if (far != nullptr) {
+      KnnRec(near, q, best);
       OfferNode(*node, q, best);
       if (d_far > best.Bound()) return;
-      n = far;
-      node = far_node;
+      node = far;
       continue;
     }
     OfferNode(*node, q, best);
-    if (near == kNilNode) return;
-    n = near;
-    node = near_node;
-  }
-}
-
-// A block is an array in pre-order: offer every valid point in index order, no box tests; only
-// escapes (nodes inserted after the build, linked from outside the range, marked by escape bits)
-// are walked as a tree. A tree-deleted label covers its whole sub-tree: skip its block and
-// escapes (flags below it are stale by design). A block inside one pool chunk is read through a
-// plain pointer (no chunk lookup per node).
-void IkdTree::KnnScan(std::uint32_t n, const QueryPoint& q, KBest& best) const {
-  const std::uint32_t count = pool_[n].pack();
-  if (IkdNodePool::OneChunk(n, count)) {
-    KnnScanNodes(&pool_[n], count, q, best);
-    return;
-  }
-  for (std::uint32_t i = 0; i < count; ++i) {  // rare: the block straddles two chunks
-    KnnScanNodes(&pool_[n + i], 1, q, best);   // (one node at a time; its pack is ignored)
-    if ((pool_[n + i].flags & kNodeTreeDeleted) != 0) i += pool_[n + i].pack() - 1;
-  }
-}
-
-void IkdTree::KnnEscape(std::uint32_t c, const QueryPoint& q, KBest& best) const {
-  if (c == kNilNode) return;
-  const IkdNode& child = pool_[c];
-  if ((child.left & child.right) == kNilNode) {  // a leaf: its box is its point, Offer's test
-    OfferNode(child, q, best);
-  } else if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) {
-    KnnRec(c, &child, q, best);
-  }
-}
-
-void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const QueryPoint& q,
-                           KBest& best) const {
-  for (std::uint32_t i = 0; i < count;) {
-    const IkdNode& node = nodes[i];
-    if ((node.flags & kNodeTreeDeleted) != 0) {
-      i += count == 1 ? 1U : node.pack();
-      continue;
-    }
-    // A bigger sub-tree inside the block is skipped whole when its box is beyond the bound (the
-    // block's root was tested by its parent). Its escapes hang below it, inside that box.
-    if (i > 0 && node.pack() >= kScanPruneMin &&
-        (node.invalid == node.size || node.BoxDist2To(q) > best.Bound())) {
-      i += node.pack();
-      continue;
-    }
-    OfferNode(node, q, best);
-    if ((node.axis_bits & kEscapeLeft) != 0) KnnEscape(node.left, q, best);
-    if ((node.axis_bits & kEscapeRight) != 0) KnnEscape(node.right, q, best);
-    ++i;
+    if (near == nullptr) return;
+    node = near;
   }
 }
 
@@ -945,7 +880,7 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   const IkdNode& root = pool_[root_];
   const QueryPoint q(query);
   if (root.invalid == root.size || root.BoxDist2To(q) > best.Bound()) return;
-  KnnRec(root_, &root, q, best);
+  KnnRec(&root, q, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,

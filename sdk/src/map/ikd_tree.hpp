@@ -93,12 +93,6 @@ class IkdTree final : public PointMap {
 
   /// The pool is compacted when more than live / kCompactDivisor of its nodes are free.
   static constexpr std::size_t kCompactDivisor = 8;
-  /// Blocks up to this size are scanned as arrays by Knn.
-  static constexpr std::uint32_t kScanMaxSize = 16;
-  static_assert(kScanMaxSize <= kPackMax, "pack() is at most kPackMax");
-  /// Sub-trees of at least this many nodes inside a scanned block are box-tested before they are
-  /// scanned (callgrind, demo 5-NN: 2 -2.8 %, 3 -3.1 %, 4 -2.5 %, 8 +1.4 % instructions).
-  static constexpr std::uint32_t kScanPruneMin = 3;
 
   // Primitive operations (each followed by MaybeRebalance()).
   void InsertEntry(const MapEntry& e);
@@ -121,9 +115,9 @@ class IkdTree final : public PointMap {
   /// DeleteRec for a point region r, its point also as p.
   void DeletePointAt(std::uint32_t n, const Region& r, const QueryPoint& p, std::size_t& removed);
   void DeletePointRec(std::uint32_t n, const Region& r, const QueryPoint& p, std::size_t& removed);
-  /// Searches the sub-tree n (`node`: pool_[n]), its box already tested.
-  void KnnRec(std::uint32_t n, const IkdNode* node, const QueryPoint& q, KBest& best) const;
-  bool KnnFirstStep(std::uint32_t& n, const IkdNode*& node, const QueryPoint& q, KBest& best) const;
+  /// Searches the sub-tree at `node`, its box already tested.
+  void KnnRec(const IkdNode* node, const QueryPoint& q, KBest& best) const;
+  bool KnnFirstStep(const IkdNode*& node, const QueryPoint& q, KBest& best) const;
   /// Offers the node's point if it is not deleted.
   static void OfferNode(const IkdNode& node, const QueryPoint& q, KBest& best) {
     if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, node.Dist2To(q), node.id());
@@ -141,9 +135,6 @@ class IkdTree final : public PointMap {
                                  const std::vector<std::uint8_t>& axes, std::size_t a, std::size_t b);
   std::uint32_t MaterializeAt(const std::vector<MapEntry>& e, const std::vector<std::uint8_t>& axes,
                               std::size_t a, std::size_t b, std::uint32_t first);
-  void KnnScan(std::uint32_t n, const QueryPoint& q, KBest& best) const;
-  void KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const QueryPoint& q, KBest& best) const;
-  void KnnEscape(std::uint32_t c, const QueryPoint& q, KBest& best) const;
   bool CheckPacked(std::uint32_t n) const;
 
   std::size_t HeightRec(std::uint32_t n) const;

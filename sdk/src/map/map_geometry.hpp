@@ -131,11 +131,13 @@ class KBest {
   static constexpr std::size_t kInline = 16;
 
   KBest(std::vector<Neighbor>& out, std::size_t k, float max_dist2)
-      : out_(out), k_(k), bound_(k == 0 ? -1.0F : max_dist2), inline_(k <= kInline) {
+      : out_(out), k_(k), bound_(k == 0 ? -1.0F : max_dist2), inline_(k <= kInline), full_(k == 0) {
     out_.clear();
   }
   ~KBest() {
-    if (inline_) out_.assign(buf_, buf_ + n_);
+    if (!inline_) return;
+    out_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) out_[i] = buf_[i].n;
   }
   KBest(const KBest&) = delete;
   KBest& operator=(const KBest&) = delete;
@@ -143,7 +145,7 @@ class KBest {
   /// Current pruning bound: a candidate with dist2 > Bound() can never enter.
   float Bound() const { return bound_; }
   /// Whether k candidates are held (before that, Bound() is the maximum distance).
-  bool Full() const { return (inline_ ? n_ : out_.size()) == k_; }
+  bool Full() const { return full_; }
   void Offer(const MapPoint& p, float d2, PointId id) {
     if (d2 > bound_) return;
     const Neighbor n{p, d2, id};
@@ -155,32 +157,48 @@ class KBest {
   }
 
  private:
+  // Written before read: no initialisation per search (16 Neighbors' defaults cost more than
+  // a typical 5-NN search's insertions).
+  union Slot {
+    Slot() {}  // (not "= default": that would be deleted, and n is left unset on purpose)
+    Neighbor n;
+  };
+
   void OfferInline(const Neighbor& n) {
-    if (n_ == k_) {
-      if (!NeighborLess(n, buf_[n_ - 1])) return;
-      --n_;
-    }
     std::size_t i = n_;
-    for (; i > 0 && NeighborLess(n, buf_[i - 1]); --i) buf_[i] = buf_[i - 1];
-    buf_[i] = n;
-    if (++n_ == k_) bound_ = buf_[n_ - 1].dist2;
+    if (full_) {
+      if (!NeighborLess(n, buf_[i - 1].n)) return;
+      --i;
+    } else {
+      ++n_;
+    }
+    for (; i > 0 && NeighborLess(n, buf_[i - 1].n); --i) buf_[i].n = buf_[i - 1].n;
+    buf_[i].n = n;
+    if (n_ == k_) {
+      bound_ = buf_[n_ - 1].n.dist2;
+      full_ = true;
+    }
   }
   void OfferVector(const Neighbor& n) {
-    if (out_.size() == k_) {
+    if (full_) {
       if (!NeighborLess(n, out_.back())) return;
       out_.pop_back();
     }
     auto pos = std::upper_bound(out_.begin(), out_.end(), n, NeighborLess);
     out_.insert(pos, n);
-    if (out_.size() == k_) bound_ = out_.back().dist2;
+    if (out_.size() == k_) {
+      bound_ = out_.back().dist2;
+      full_ = true;
+    }
   }
 
   std::vector<Neighbor>& out_;
   std::size_t k_;
   float bound_;
   bool inline_;
+  bool full_;
   std::size_t n_ = 0;
-  Neighbor buf_[kInline];
+  Slot buf_[kInline];
 };
 
 }  // namespace sextant::map

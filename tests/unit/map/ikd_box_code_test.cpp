@@ -139,8 +139,9 @@ TEST(IkdBoxCode, EncodeBoxEqualsPerFaceForm) {
   }
 }
 
-// The node's (SSE2 when available) pruning distance, containment and box relation equal the scalar
-// forms on its decoded box bit for bit, for boxes of every size, empty ones, queries inside and out.
+// The node's (SSE2 when available) pruning distance, point distance, containment and box and point
+// relations equal the scalar forms on its decoded box bit for bit, for boxes of every size, empty
+// ones, queries inside and out.
 TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {
   Rng rng(11);
   for (int i = 0; i < 100000; ++i) {
@@ -169,6 +170,17 @@ TEST(IkdBoxCode, NodeBoxDistanceEqualsScalarForm) {
                         nb.min.z >= other.min.z && nb.max.z <= other.max.z;
     ASSERT_EQ(rel.intersects, meets) << "i " << i;
     ASSERT_EQ(rel.inside, within) << "i " << i;
+    // The query's lanes built once (QueryPoint) give the same distances; a point relation equals
+    // the relation to the box {q, q} (q sometimes on a face, sometimes the whole box).
+    const QueryPoint lanes(q);
+    ASSERT_EQ(node.BoxDist2To(lanes), want) << "i " << i;
+    ASSERT_EQ(node.Dist2To(lanes), Dist2(q, node.p)) << "i " << i;
+    const MapPoint on = (rng() % 4 == 0) ? node.p : q;
+    if (rng() % 8 == 0) node.range = EncodeBox({on, on}, node.p);
+    const IkdNode::Relation point_rel = node.RelationToPoint(QueryPoint(on));
+    const IkdNode::Relation box_rel = node.RelationTo({on, on});
+    ASSERT_EQ(point_rel.intersects, box_rel.intersects) << "i " << i;
+    ASSERT_EQ(point_rel.inside, box_rel.inside) << "i " << i;
   }
 }
 

@@ -142,9 +142,9 @@ TEST(IkdTree, MemoryIsSmallAndReturnedAfterDeletesAndRebuild) {
 }
 
 // The demo workload's pattern in small (inserts, point-wise deletes of random stored points, box
-// deletes) for long enough that rebuilds and compactions cycle many times: the memory per *valid*
-// point (what a user stores) stays under the 64 B gate whenever it is sampled (60 B at worst when
-// written, 48 B nodes + free and lazily deleted ones).
+// deletes) for long enough that rebuilds cycle many times, then a shrinking tail of deletes only
+// (compactions): the memory per *valid* point (what a user stores) stays under the 64 B gate
+// whenever it is sampled (48 B nodes + free and lazily deleted ones).
 TEST(IkdTree, BytesPerValidPointStayBoundedUnderInsertsAndDeletes) {
   for (RebuildMode mode : {RebuildMode::kParallel, RebuildMode::kInline}) {
     IkdTree tree(Mode(mode));
@@ -165,10 +165,23 @@ TEST(IkdTree, BytesPerValidPointStayBoundedUnderInsertsAndDeletes) {
         worst = std::max(worst, per_valid);
       }
     }
-    std::printf("[ info ] mode %d: worst %.1f B per valid point, %zu valid, %zu stored, %llu compactions\n",
-                static_cast<int>(mode), worst, tree.ValidSize(), tree.StoredSize(),
+    // Then the map shrinks (point deletes only): rebuilds free more slots than inserts take, and
+    // compactions have to give them back. Lazily deleted nodes may now be up to alpha_delete of a
+    // sub-tree, so this phase is held to the issue's own gate, per *stored* point.
+    double worst_stored = 0.0;
+    for (int round = 1; round <= 60; ++round) {
+      for (int i = 0; i < 400; ++i) tree.DeletePoints(&inserted[rng() % inserted.size()], 1);
+      tree.Sync();
+      const double per_stored =
+          static_cast<double>(tree.MemoryUsage()) / static_cast<double>(tree.StoredSize());
+      worst_stored = std::max(worst_stored, per_stored);
+    }
+    std::printf("[ info ] mode %d: worst %.1f B per valid point, then shrinking %.1f B per stored "
+                "point; %zu valid, %zu stored, %llu compactions\n",
+                static_cast<int>(mode), worst, worst_stored, tree.ValidSize(), tree.StoredSize(),
                 static_cast<unsigned long long>(tree.Counters().compactions));
-    EXPECT_LE(worst, 64.0) << "issue #7: <= 64 B per stored point";
+    EXPECT_LE(worst, 64.0) << "issue #7: <= 64 B per stored point (here per valid point)";
+    EXPECT_LE(worst_stored, 64.0) << "issue #7: <= 64 B per stored point";
     EXPECT_GT(tree.Counters().compactions, 0U) << "the run must exercise compaction";
     EXPECT_TRUE(tree.CheckInvariants());
   }
@@ -269,10 +282,10 @@ TEST(IkdTree, PointDeleteOfABlockOfCopiesMatchesBruteForce) {
 }
 
 
-// Knn scans blocks (sub-trees built in pre-order) as arrays and walks only the nodes inserted
-// since ("escapes"). With rebuilds off the blocks of the first batch survive every later insert,
+// Blocks (sub-trees built in pre-order on consecutive slots) get nodes inserted since hanging off
+// them ("escapes"). With rebuilds off the blocks of the first batch survive every later insert,
 // box delete (labels inside blocks) and point delete: answers must stay equal to brute force.
-TEST(IkdTree, BlockScansWithEscapesAndLabelsMatchBruteForce) {
+TEST(IkdTree, BlocksWithEscapesAndLabelsMatchBruteForce) {
   for (RebuildMode mode : {RebuildMode::kNone, RebuildMode::kInline}) {
     IkdTree tree(Mode(mode));
     BruteForceMap brute;
@@ -339,19 +352,23 @@ struct StreetDrive {
 // four chunks over what it held before (a compaction moves at most live / 8; live / 2 with
 // parallel rebuilds): no second copy of the tree, as the old copying compaction made.
 TEST(IkdTree, PoolFootprintFollowsLiveNodesOverALongDrive) {
+  constexpr int kDriveSteps = 500;  // then the sensor stops scanning and the window moves on:
+  constexpr int kShrinkSteps = 60;  // the map shrinks, and compactions give its slots back
   for (RebuildMode mode : {RebuildMode::kParallel, RebuildMode::kInline}) {
     IkdTree tree(Mode(mode));
     StreetDrive drive;
     constexpr std::size_t kChunk = IkdNodePool::kChunkSize;
     double worst_held = 0.0;
     double worst_peak = 0.0;
-    for (int step = 0; step < 500; ++step, drive.x += 0.5F) {
+    std::size_t valid_after_drive = 0;
+    for (int step = 0; step < kDriveSteps + kShrinkSteps; ++step, drive.x += 0.5F) {
       const auto scan = drive.Scan(3000);
       for (int op = 0; op < 2; ++op) {
         const IkdTree::PoolStats before = tree.Pool();
         tree.ResetPoolPeak();
         if (op == 0) {
-          tree.InsertDownsampled(scan.data(), scan.size(), 0.25F);
+          if (step < kDriveSteps) tree.InsertDownsampled(scan.data(), scan.size(), 0.25F);
+          if (step == kDriveSteps) valid_after_drive = tree.ValidSize();
         } else {
           tree.DeleteBox(drive.Behind());
         }
@@ -380,7 +397,7 @@ TEST(IkdTree, PoolFootprintFollowsLiveNodesOverALongDrive) {
                 tree.Pool().held_nodes, worst_held, worst_peak,
                 static_cast<unsigned long long>(tree.Counters().compactions));
     EXPECT_GT(tree.Counters().compactions, 5U) << "the drive must exercise compaction";
-    EXPECT_GT(tree.ValidSize(), 20000U);
+    EXPECT_GT(valid_after_drive, 20000U);
     EXPECT_TRUE(tree.CheckInvariants());
   }
 }
@@ -394,10 +411,12 @@ TEST(IkdTree, CompactionKeepsResultsAndInvariants) {
   std::vector<Neighbor> got;
   std::vector<Neighbor> want;
   std::uint64_t compactions = 0;
-  for (int step = 0; step < 150; ++step, drive.x += 0.5F) {
+  for (int step = 0; step < 210; ++step, drive.x += 0.5F) {
     const auto scan = drive.Scan(400);
-    tree.InsertDownsampled(scan.data(), scan.size(), 0.5F);
-    brute.InsertDownsampled(scan.data(), scan.size(), 0.5F);
+    if (step < 150) {  // then the map shrinks: deletes only
+      tree.InsertDownsampled(scan.data(), scan.size(), 0.5F);
+      brute.InsertDownsampled(scan.data(), scan.size(), 0.5F);
+    }
     ASSERT_EQ(tree.DeleteBox(drive.Behind()), brute.DeleteBox(drive.Behind()));
     for (int i = 0; i < 3; ++i) {
       const MapPoint q = scan[rng_index(drive.rng, scan.size())];

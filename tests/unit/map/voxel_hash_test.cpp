@@ -123,5 +123,32 @@ TEST(KBest, InlineAndHeapPathsEqualTheSortedRadiusPrefix) {
   EXPECT_TRUE(got.empty());
 }
 
+// Full() turns true with the k-th accepted candidate, never before, for both storage paths; until
+// then the bound is the maximum distance. k = 0 is full from the start and takes nothing.
+TEST(KBest, FullAfterTheKthCandidateAndTheBoundFollows) {
+  for (std::size_t k : {std::size_t{0}, std::size_t{1}, std::size_t{5}, KBest::kInline + 3}) {
+    std::vector<Neighbor> out;
+    {
+      KBest best(out, k, 100.0F);
+      EXPECT_EQ(best.Full(), k == 0) << "k=" << k;
+      for (std::size_t i = 0; i < k; ++i) {
+        EXPECT_FALSE(best.Full()) << "k=" << k << " i=" << i;
+        EXPECT_EQ(best.Bound(), 100.0F);
+        best.Offer({static_cast<float>(i), 0, 0}, static_cast<float>(k - i), i);  // nearer each time
+      }
+      EXPECT_TRUE(best.Full());
+      if (k > 0) {
+        EXPECT_EQ(best.Bound(), static_cast<float>(k));
+      }
+      best.Offer({}, 0.5F, 999);  // enters, pushes the farthest out
+      best.Offer({}, 1000.0F, 1000);  // beyond the bound: ignored
+    }
+    ASSERT_EQ(out.size(), k);
+    if (k == 0) continue;
+    EXPECT_EQ(out.front().id, 999U);
+    for (std::size_t i = 1; i < k; ++i) EXPECT_TRUE(NeighborLess(out[i - 1], out[i]));
+  }
+}
+
 }  // namespace
 }  // namespace sextant::map

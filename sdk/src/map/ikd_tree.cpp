@@ -44,24 +44,10 @@ __attribute__((noinline)) void ExpandCodeFaces(IkdNode& node, const MapPoint& p,
   }
 }
 
-// A descent's point, with SSE2 also in lanes 0..2 (lane 3: 0): built once for all its levels, in
-// registers (a reference to the caller's entry would be re-read after every store to a node).
-struct DescentPoint {
-  explicit DescentPoint(const MapPoint& q) : p(q) {
-#if defined(__SSE2__)
-    v = _mm_set_ps(0.0F, q.z, q.y, q.x);
-#endif
-  }
-  MapPoint p;
-#if defined(__SSE2__)
-  __m128 v;
-#endif
-};
-
 // Widens the node's coded box to contain p, re-coding only the faces that move (re-coding an
 // unchanged face could round it further out at every insert). Inline: most levels only test
 // containment; with SSE2 the faces p lies beyond come as two masks of one decode.
-inline void ExpandCode(IkdNode& node, const DescentPoint& q) {
+inline void ExpandCode(IkdNode& node, const QueryPoint& q) {
 #if defined(__SSE2__)
   const ikd_simd::Faces f = ikd_simd::DecodeFaces(reinterpret_cast<const char*>(&node));
   const int below = _mm_movemask_ps(_mm_cmplt_ps(q.v, f.lo));  // lane 3: 0 vs 0, never beyond
@@ -211,23 +197,20 @@ std::uint32_t IkdTree::MaterializeAt(const std::vector<MapEntry>& e,
 // Sub-trees of up to kPackMax nodes become blocks (one run of consecutive indices, inside one
 // chunk), the levels above them single nodes. Slots come in pre-order from the replaced sub-tree's
 // (recycle_, ascending: its old blocks were runs, so they form long consecutive stretches); a
-// block that does not fit the rest of the stretch is split (its root a single node) if it is
-// larger than a scanned block, otherwise the rest is given back and the next stretch tried. When
-// the recycled slots run out, the pool provides (free slots for single nodes, runs from its bump
+// block that does not fit the rest of the stretch is split (its root a single node, the rest
+// of the stretch used by its children). Giving the rest back to find a stretch for a whole small
+// block freed slots that a compaction then had to gather (callgrind, demo: splitting instead
+// saves the compactions' 100 M of 2 260 M instructions, 57.1 -> 54.9 B per valid point). When the
+// recycled slots run out, the pool provides (free slots for single nodes, runs from its bump
 // chunk).
 std::uint32_t IkdTree::MaterializeRange(const std::vector<MapEntry>& e,
                                         const std::vector<std::uint8_t>& axes, std::size_t a,
                                         std::size_t b) {
   if (a >= b) return kNilNode;
   const auto count = static_cast<std::uint32_t>(b - a);
-  for (;;) {
-    const std::uint32_t avail = RecycledRun(count);
-    if (count <= kPackMax && (avail == count || avail == 0)) {
-      return MaterializeAt(e, axes, a, b, avail == count ? TakeRecycled(count) : pool_.AllocRun(count));
-    }
-    if (count > kScanMaxSize) break;
-    for (std::uint32_t k = 0; k < avail; ++k) pool_.Free(recycle_[recycle_pos_ + k]);
-    recycle_pos_ += avail;
+  const std::uint32_t avail = RecycledRun(count);
+  if (count <= kPackMax && (avail == count || avail == 0)) {
+    return MaterializeAt(e, axes, a, b, avail == count ? TakeRecycled(count) : pool_.AllocRun(count));
   }
   const std::size_t mid = a + (b - a) / 2;
   const std::uint32_t i = recycle_pos_ < recycle_.size() ? TakeRecycled(1) : pool_.Alloc();
@@ -437,7 +420,7 @@ void IkdTree::InsertAt(std::uint32_t& root, const MapEntry& e) {
   }
   bool check = recording_ && config_.rebuild_mode != RebuildMode::kNone;
   bool inside_job = false;
-  const DescentPoint q(e.p);
+  const QueryPoint q(e.p);
   std::uint32_t n = root;
   IkdNode* np = &pool_[n];  // chunked pool: addresses survive the allocations below
   for (;;) {
@@ -529,24 +512,26 @@ void IkdTree::DeleteRec(std::uint32_t n, const Region& r, std::size_t& removed) 
 // delete in the demo tree looks at, two thirds are children whose box misses the point. Its head
 // repeats DeleteRec's on purpose: one shared head cost the demo's point deletes +22 % instructions
 // (docs/benchmarks.md, session 8 review).
-void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, std::size_t& removed) {
+void IkdTree::DeletePointAt(std::uint32_t n, const Region& r, const QueryPoint& p,
+                            std::size_t& removed) {
   if (n == kNilNode) return;
   IkdNode& node = pool_[n];
   if (node.invalid == node.size) return;
-  const IkdNode::Relation rel = node.RelationTo(r.box);
+  const IkdNode::Relation rel = node.RelationToPoint(p);
   if (!rel.intersects) return;
   if (!r.use_only && rel.inside) {
     removed += node.size - node.invalid;
     MarkTreeDeleted(n);
     return;
   }
-  DeletePointRec(n, r, removed);
+  DeletePointRec(n, r, p, removed);
 }
 
 // The body of DeletePointAt for a node the point may be under. A point delete only counts: the
 // box may stay (a box of more points than are left is still a correct, conservative bound; a
 // rebuild tightens it) and one point barely shrinks it, so Update's re-coding is saved.
-void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& removed) {
+void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, const QueryPoint& p,
+                             std::size_t& removed) {
   IkdNode& node = pool_[n];
   path_.push_back(n);
   const std::size_t before = removed;
@@ -554,8 +539,8 @@ void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& remo
     node.flags = static_cast<std::uint8_t>(node.flags | kNodeDeleted);
     ++removed;
   }
-  DeletePointAt(node.left, r, removed);
-  DeletePointAt(node.right, r, removed);
+  DeletePointAt(node.left, r, p, removed);
+  DeletePointAt(node.right, r, p, removed);
   if (removed != before) {
     node.invalid += static_cast<std::uint32_t>(removed - before);
     NoteCandidate(n);
@@ -565,7 +550,7 @@ void IkdTree::DeletePointRec(std::uint32_t n, const Region& r, std::size_t& remo
 
 void IkdTree::DeleteFrom(std::uint32_t n, const Region& r, std::size_t& removed) {
   if (r.point_only) {
-    DeletePointAt(n, r, removed);
+    DeletePointAt(n, r, QueryPoint(r.box.min), removed);  // (box.max == box.min)
   } else {
     DeleteRec(n, r, removed);
   }
@@ -678,7 +663,7 @@ bool IkdTree::ReplaceEntry(const MapEntry& old, const MapEntry& fresh) {
     log_.push_back({false, {}, PointRegion(old)});
     log_.push_back({true, fresh, {}});
   }
-  const DescentPoint q(fresh.p);
+  const QueryPoint q(fresh.p);
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) ExpandCode(pool_[path_[i]], q);
   IkdNode& node = pool_[n];
   Box b = node.box();
@@ -805,92 +790,86 @@ std::size_t IkdTree::DeletePoints(const MapPoint* points, std::size_t count) {
 
 // ---------------------------------------------------------------- queries
 
+// A step of the first descent, while fewer than k points are held: the bound is still the maximum
+// distance, so box tests would prune next to nothing. The side of the split plane picks the
+// nearer child (no boxes decoded) and the farther one's box is tested only after the nearer side,
+// when the bound is tight (callgrind, demo: -1.2 % instructions). False: the sub-tree is done.
+inline __attribute__((always_inline)) bool IkdTree::KnnFirstStep(const IkdNode*& node,
+                                                                 const QueryPoint& q,
+                                                                 KBest& best) const {
+  const bool left_first = Coord(q.p, node->axis()) < Coord(node->p, node->axis());
+  const std::uint32_t a = left_first ? node->left : node->right;
+  const std::uint32_t b = left_first ? node->right : node->left;
+  const IkdNode* near = a == kNilNode ? nullptr : &pool_[a];
+  const IkdNode* far = b == kNilNode ? nullptr : &pool_[b];
+  if (far != nullptr && far->invalid == far->size) far = nullptr;
+  if (near == nullptr || near->invalid == near->size) {
+    near = far;
+    far = nullptr;
+  }
+  if (far != nullptr) {
+    KnnRec(near, q, best);
+    OfferNode(*node, q, best);
+    if (far->BoxDist2To(q) > best.Bound()) return false;
+    node = far;
+    return true;
+  }
+  OfferNode(*node, q, best);
+  node = near;
+  return near != nullptr;
+}
+
 // Children are visited nearest box first and pruned with the bound as it shrinks; tight boxes of
 // valid points prune better than the split plane alone. Only a node with two children worth
-// visiting recurses (for the nearer one); every other step continues the loop.
-void IkdTree::KnnRec(std::uint32_t n, const MapPoint& q, KBest& best) const {
+// visiting recurses (for the nearer one); every other step continues the loop. Such a node offers
+// its own point after the nearer side, in order: on the way down from the root the bound is still
+// loose, and nearly every ancestor's point would enter the k best only to be pushed out again
+// (callgrind, demo 5-NN: 37 of 88 offers per query entered before, 26 after). Blocks are
+// descended like any sub-tree: scanning small ones as arrays cost more instructions once the
+// offers were in order (callgrind, demo: 2 363 M with scans of up to 16 nodes, 2 259 M without).
+void IkdTree::KnnRec(const IkdNode* node, const QueryPoint& q, KBest& best) const {
   for (;;) {
-    const IkdNode& node = pool_[n];
-    if (node.pack() != 0 && node.pack() <= kScanMaxSize) {
-      KnnScan(n, q, best);
+    if ((node->left & node->right) == kNilNode) {  // a leaf (both nil)
+      OfferNode(*node, q, best);
       return;
     }
-    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
-    std::uint32_t near = kNilNode;
-    std::uint32_t far = kNilNode;
+    if (!best.Full()) {
+      if (!KnnFirstStep(node, q, best)) return;
+      continue;
+    }
+    const IkdNode* near = nullptr;
+    const IkdNode* far = nullptr;
     float d_near = 0.0F;
     float d_far = 0.0F;
-    for (const std::uint32_t c : {node.left, node.right}) {
+    for (const std::uint32_t c : {node->left, node->right}) {
       if (c == kNilNode) continue;
       const IkdNode& child = pool_[c];
       if (child.invalid == child.size) continue;
       const float d = child.BoxDist2To(q);
       if (d > best.Bound()) continue;
-      if (near == kNilNode) {
-        near = c;
+      if (near == nullptr) {
+        near = &child;
         d_near = d;
       } else if (d < d_near) {
         far = near;
         d_far = d_near;
-        near = c;
+        near = &child;
         d_near = d;
       } else {
-        far = c;
+        far = &child;
         d_far = d;
       }
     }
-    if (near == kNilNode) return;
-    if (far != kNilNode) {
+    if (far != nullptr) {
       KnnRec(near, q, best);
+      OfferNode(*node, q, best);
       if (d_far > best.Bound()) return;
-      near = far;
-    }
-    n = near;
-  }
-}
-
-// A block is an array in pre-order: offer every valid point in index order, no box tests; only
-// escapes (nodes inserted after the build, linked from outside the range, marked by escape bits)
-// are walked as a tree. A tree-deleted label covers its whole sub-tree: skip its block and
-// escapes (flags below it are stale by design). A block inside one pool chunk is read through a
-// plain pointer (no chunk lookup per node).
-void IkdTree::KnnScan(std::uint32_t n, const MapPoint& q, KBest& best) const {
-  const std::uint32_t count = pool_[n].pack();
-  if (IkdNodePool::OneChunk(n, count)) {
-    KnnScanNodes(&pool_[n], count, q, best);
-    return;
-  }
-  for (std::uint32_t i = 0; i < count; ++i) {  // rare: the block straddles two chunks
-    KnnScanNodes(&pool_[n + i], 1, q, best);   // (one node at a time; its pack is ignored)
-    if ((pool_[n + i].flags & kNodeTreeDeleted) != 0) i += pool_[n + i].pack() - 1;
-  }
-}
-
-void IkdTree::KnnEscape(std::uint32_t c, const MapPoint& q, KBest& best) const {
-  if (c == kNilNode) return;
-  const IkdNode& child = pool_[c];
-  if (child.invalid != child.size && child.BoxDist2To(q) <= best.Bound()) KnnRec(c, q, best);
-}
-
-void IkdTree::KnnScanNodes(const IkdNode* nodes, std::uint32_t count, const MapPoint& q,
-                           KBest& best) const {
-  for (std::uint32_t i = 0; i < count;) {
-    const IkdNode& node = nodes[i];
-    if ((node.flags & kNodeTreeDeleted) != 0) {
-      i += count == 1 ? 1U : node.pack();
+      node = far;
       continue;
     }
-    // A bigger sub-tree inside the block is skipped whole when its box is beyond the bound (the
-    // block's root was tested by its parent). Its escapes hang below it, inside that box.
-    if (i > 0 && node.pack() >= kScanPruneMin &&
-        (node.invalid == node.size || node.BoxDist2To(q) > best.Bound())) {
-      i += node.pack();
-      continue;
-    }
-    if ((node.flags & kNodeDeleted) == 0) best.Offer(node.p, Dist2(q, node.p), node.id());
-    if ((node.axis_bits & kEscapeLeft) != 0) KnnEscape(node.left, q, best);
-    if ((node.axis_bits & kEscapeRight) != 0) KnnEscape(node.right, q, best);
-    ++i;
+    OfferNode(*node, q, best);
+    if (near == nullptr) return;
+    node = near;
   }
 }
 
@@ -899,8 +878,9 @@ void IkdTree::Knn(const MapPoint& query, std::size_t k, float max_dist,
   KBest best(out, k, MaxDist2(max_dist));
   if (root_ == kNilNode || k == 0 || !IsFinite(query)) return;
   const IkdNode& root = pool_[root_];
-  if (root.invalid == root.size || root.BoxDist2To(query) > best.Bound()) return;
-  KnnRec(root_, query, best);
+  const QueryPoint q(query);
+  if (root.invalid == root.size || root.BoxDist2To(q) > best.Bound()) return;
+  KnnRec(&root, q, best);
 }
 
 void IkdTree::RadiusRec(std::uint32_t n, const MapPoint& q, float r2,

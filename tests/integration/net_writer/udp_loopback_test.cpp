@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <thread>
 #include <vector>
@@ -60,25 +61,37 @@ std::vector<sd::Packet> LoadCapture(const std::string& path) {
   return packets;
 }
 
+// CLOCK_REALTIME now, in ns (what the kernel stamps datagrams with).
+TimeNs RealtimeNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 TEST(UdpReceiver, ReceivesBatchesWithKernelTimestampsAndDestination) {
   auto receiver = OpenReceiver();
   ASSERT_TRUE(receiver);
   auto sender = sd::UdpSender::Open();
   ASSERT_TRUE(sender);
+  const TimeNs before = RealtimeNowNs();
   for (std::uint8_t i = 0; i < 100; ++i) {
     std::vector<std::uint8_t> payload(1206, i);
     ASSERT_TRUE((*sender)->Send(Loopback(receiver->local_port()), payload.data(), payload.size()).ok());
   }
   const auto got = ReceiveAll(receiver.get(), 100);
+  const TimeNs after = RealtimeNowNs();
   ASSERT_EQ(got.size(), 100u);
+  // Kernel stamps are CLOCK_REALTIME, which may step (NTP, a VM's clock sync: CI once saw one
+  // 0.42 ms earlier than its predecessor): each must lie between the test's own readings before
+  // sending and after receiving, give or take a second, not follow its predecessor.
+  constexpr TimeNs kClockStep = 1'000'000'000;
   for (std::size_t i = 0; i < got.size(); ++i) {
     EXPECT_EQ(got[i].payload, std::vector<std::uint8_t>(1206, static_cast<std::uint8_t>(i)));
     EXPECT_EQ(got[i].destination, Loopback(receiver->local_port()));
     EXPECT_EQ(got[i].source.address[0], 127);
     EXPECT_EQ(got[i].index, i);
-    if (i > 0) {
-      EXPECT_GE(got[i].time, got[i - 1].time);
-    }
+    EXPECT_GE(got[i].time, before - kClockStep) << "datagram " << i;
+    EXPECT_LE(got[i].time, after + kClockStep) << "datagram " << i;
   }
   EXPECT_EQ(receiver->stats().timestamp_fallbacks, 0u);
   EXPECT_GT(got[0].time, 1'600'000'000'000'000'000);  // CLOCK_REALTIME ns

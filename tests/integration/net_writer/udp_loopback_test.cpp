@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <thread>
 #include <vector>
 
 #include "capture_check.hpp"
+#include "sextant/drivers/live_pipeline.hpp"  // LiveClockNow: the clock kernel stamps use
 #include "sextant/drivers/replay.hpp"
 #include "sextant/drivers/udp_receiver.hpp"
 #include "support/shared_data.hpp"
@@ -61,25 +61,18 @@ std::vector<sd::Packet> LoadCapture(const std::string& path) {
   return packets;
 }
 
-// CLOCK_REALTIME now, in ns (what the kernel stamps datagrams with).
-TimeNs RealtimeNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 TEST(UdpReceiver, ReceivesBatchesWithKernelTimestampsAndDestination) {
   auto receiver = OpenReceiver();
   ASSERT_TRUE(receiver);
   auto sender = sd::UdpSender::Open();
   ASSERT_TRUE(sender);
-  const TimeNs before = RealtimeNowNs();
+  const TimeNs before = sd::LiveClockNow();
   for (std::uint8_t i = 0; i < 100; ++i) {
     std::vector<std::uint8_t> payload(1206, i);
     ASSERT_TRUE((*sender)->Send(Loopback(receiver->local_port()), payload.data(), payload.size()).ok());
   }
   const auto got = ReceiveAll(receiver.get(), 100);
-  const TimeNs after = RealtimeNowNs();
+  const TimeNs after = sd::LiveClockNow();
   ASSERT_EQ(got.size(), 100u);
   // Kernel stamps are CLOCK_REALTIME, which may step (NTP, a VM's clock sync: CI once saw one
   // 0.42 ms earlier than its predecessor): each must lie between the test's own readings before
